@@ -1,0 +1,35 @@
+# pneuma_add_plugin(NAME SOURCES file... [LIBS target...])
+# Builds build/plugins/pneuma_NAME.so: hidden visibility and -fno-gnu-unique so that the
+# library can really be unloaded and a rebuilt copy reloaded (DESIGN.md §3). Block types
+# of this library are named NAME.TYPE in graphs.
+function(pneuma_add_plugin name)
+  cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(pneuma_${name} MODULE ${P_SOURCES})
+  target_link_libraries(pneuma_${name} PRIVATE pneuma_api ${P_LIBS})
+  target_compile_options(pneuma_${name} PRIVATE -fno-gnu-unique)
+  target_link_options(pneuma_${name} PRIVATE -Wl,--no-undefined -Wl,-z,now)
+  set_target_properties(pneuma_${name} PROPERTIES
+    PREFIX ""
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${PNEUMA_PLUGIN_DIR})
+  set_property(GLOBAL APPEND PROPERTY PNEUMA_PLUGINS pneuma_${name})
+endfunction()
+
+# pneuma_add_test(NAME SOURCES file... [LIBS target...] [LABELS label...])
+# A GoogleTest executable registered with ctest (one ctest entry per test case).
+function(pneuma_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${T_LIBS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  get_property(plugins GLOBAL PROPERTY PNEUMA_PLUGINS)
+  if(plugins)
+    add_dependencies(${name} ${plugins})
+  endif()
+  include(GoogleTest)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "PNEUMA_PLUGIN_PATH=${PNEUMA_PLUGIN_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()

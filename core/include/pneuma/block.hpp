@@ -1,0 +1,199 @@
+// The block API: what a plugin author writes against.
+//
+// A block declares, in configure(), its parameters, its ports and its state; the
+// framework then binds the ports to the graph's signal arena and calls, once per run of
+// the block's rate group:
+//
+//   step(tick)    compute the outputs from the inputs and the state, in the static
+//                 schedule order (direct-feedthrough inputs are current);
+//   update(tick)  only for blocks that called Config::use_update(): advance the state
+//                 from the inputs after every block of the tick has stepped. A block
+//                 with an output that does not depend directly on an input (a delay,
+//                 a plant) computes that output from its state in step() and reads its
+//                 inputs only in update(); this is what breaks a feedback loop.
+//
+// step() and update() are arithmetic: no allocation, no lock, no I/O. A block that
+// detects a fault (NaN, out of range) calls fault("static reason") and returns; the
+// runner puts the graph in its safe state at the end of the tick.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pneuma/port.hpp"
+
+namespace pneuma {
+
+/// The current tick: integer count n and t = n * tick (never accumulated).
+struct Tick {
+  std::int64_t n = 0;
+  double t = 0.0;
+};
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// ---- parameter specifications (designated initialisers: {.def = 1.0, .unit = "s"}) ----
+// No default (nullopt) means the parameter is required.
+struct Real {
+  std::optional<double> def;
+  std::string unit;  ///< canonical unit of the value the block receives ("s", "m", "N/mm", "")
+  double min = -kInf;
+  double max = kInf;
+  std::string doc;
+};
+struct Integer {
+  std::optional<std::int64_t> def;
+  std::int64_t min = std::numeric_limits<std::int64_t>::min();
+  std::int64_t max = std::numeric_limits<std::int64_t>::max();
+  std::string doc;
+};
+struct Flag {
+  std::optional<bool> def;
+  std::string doc;
+};
+struct Choice {
+  std::optional<std::string> def;
+  std::vector<std::string> choices;
+  std::string doc;
+};
+struct Reals {
+  std::optional<std::vector<double>> def;
+  std::string unit;
+  double min = -kInf;
+  double max = kInf;
+  std::uint32_t size = 0;  ///< required element count; 0 = any (at least one)
+  std::string doc;
+};
+struct Text {
+  std::optional<std::string> def;
+  std::string doc;
+};
+
+// ---- port documentation ----
+struct PortDoc {
+  std::uint32_t size = 1;  ///< element count; 1 = scalar
+  std::string unit;
+  std::string doc;
+};
+struct OutputDoc {
+  std::uint32_t size = 1;
+  std::string unit;
+  std::string doc;
+  /// Inputs this output depends on within the same tick (direct feedthrough).
+  /// nullopt = every input (the safe default); {} = none (computed from state only).
+  std::optional<std::vector<std::string>> depends_on;
+};
+
+/// Handed to Block::configure. Implemented by the framework. Every call records what
+/// the block declares; parameter getters validate the graph's value (type, range,
+/// unit) and report errors at the value's file:line:column.
+class Config {
+ public:
+  virtual ~Config() = default;
+
+  virtual double real(std::string_view name, const Real& spec) = 0;
+  virtual std::int64_t integer(std::string_view name, const Integer& spec) = 0;
+  virtual bool flag(std::string_view name, const Flag& spec) = 0;
+  virtual std::string choice(std::string_view name, const Choice& spec) = 0;
+  virtual std::vector<double> reals(std::string_view name, const Reals& spec) = 0;
+  virtual std::string text(std::string_view name, const Text& spec) = 0;
+
+  template <class T>
+  void input(std::string_view name, Input<T>& port, const PortDoc& doc = {}) {
+    declare_input(name, Input<T>::kind, doc, &port);
+  }
+  template <class T>
+  void output(std::string_view name, Output<T>& port, const OutputDoc& doc = {}) {
+    declare_output(name, Output<T>::kind, doc, &port);
+  }
+
+  /// Named state, for hot-swap handover and inspection. The span must stay valid for
+  /// the block's lifetime (point it at members).
+  virtual void state(std::string_view name, std::span<double> values, std::string_view doc = {}) = 0;
+
+  /// The block reads its inputs in update() (see the file comment).
+  virtual void use_update() = 0;
+  /// The block drives actuators: the graph's safe state goes through it (on_fault).
+  virtual void drives_actuators() = 0;
+
+  /// Configure fails: the message names what is wrong and what would be accepted.
+  virtual void error(std::string message) = 0;
+
+  virtual std::string_view block_name() const = 0;
+  virtual std::string_view block_type() const = 0;
+  /// Seed for this block's random numbers: from the graph seed and the block name.
+  virtual std::uint64_t seed() const = 0;
+  virtual double tick_s() const = 0;
+  virtual std::int64_t period_ticks() const = 0;
+  double period_s() const { return tick_s() * static_cast<double>(period_ticks()); }
+  /// True while `pneuma blocks` lists the type: parameters hold their defaults.
+  virtual bool describing() const = 0;
+
+ protected:
+  virtual void declare_input(std::string_view name, Kind kind, const PortDoc& doc, void* port) = 0;
+  virtual void declare_output(std::string_view name, Kind kind, const OutputDoc& doc, void* port) = 0;
+};
+
+/// Graph-wide fault record; written by at most one block per tick (first wins).
+struct FaultState {
+  const char* reason = nullptr;
+  const void* block = nullptr;
+};
+
+class Block {
+ public:
+  virtual ~Block() = default;
+
+  /// Declare parameters, ports and state; may fail through c.error().
+  virtual void configure(Config& c) = 0;
+  /// Reset the state to its initial values; called before the first tick.
+  virtual void activate() {}
+  virtual void step(const Tick& tick) = 0;
+  virtual void update(const Tick& tick) { (void)tick; }
+  virtual void deactivate() {}
+  /// The graph is going to its safe state: actuator blocks set safe outputs now.
+  virtual void on_fault(const char* reason) noexcept { (void)reason; }
+  /// Hot-swap: called on the new instance, off the real-time thread, after the state
+  /// entries with the same names and sizes have been copied from `from`.
+  virtual void handover(const Block& from) { (void)from; }
+
+  /// A named state entry declared in configure, or an empty span.
+  std::span<const double> state(std::string_view name) const;
+
+  /// Framework use.
+  void attach_fault_state(FaultState* f) noexcept { fault_ = f; }
+  struct StateEntry {
+    std::string name;
+    std::span<double> values;
+    std::string doc;
+  };
+  std::vector<StateEntry>& state_entries() noexcept { return states_; }
+  const std::vector<StateEntry>& state_entries() const noexcept { return states_; }
+
+ protected:
+  /// Raise a fault from step()/update(); `why` must be a string literal.
+  void fault(const char* why) noexcept {
+    if (fault_ != nullptr && fault_->reason == nullptr) {
+      fault_->reason = why;
+      fault_->block = this;
+    }
+  }
+
+ private:
+  FaultState* fault_ = nullptr;
+  std::vector<StateEntry> states_;
+};
+
+inline std::span<const double> Block::state(std::string_view name) const {
+  for (const auto& s : states_)
+    if (s.name == name) return s.values;
+  return {};
+}
+
+}  // namespace pneuma

@@ -1,0 +1,28 @@
+// What `pneuma blocks` and `pneuma graph` print: a block type's ports and parameters
+// (configured with its defaults), and a wired graph as Graphviz DOT.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "pneuma/core/graph.hpp"
+#include "pneuma/core/plugin_loader.hpp"
+
+namespace pneuma {
+
+struct TypeDescription {
+  std::string name;  ///< library.type
+  std::string doc, library_version, library_path;
+  std::vector<ParamInfo> params;
+  std::vector<PortInfo> inputs, outputs;
+  bool uses_update = false;
+  bool drives_actuators = false;
+  std::string error;  ///< non-empty when the type could not describe itself
+};
+
+TypeDescription describe_type(const PluginLibrary& lib, const BlockType& type);
+void print_description(std::ostream& os, const TypeDescription& d);
+void print_dot(std::ostream& os, const Graph& g);
+
+}  // namespace pneuma

@@ -1,0 +1,148 @@
+// A wired, scheduled graph: blocks instantiated from plugins, configured, their ports
+// bound to the signal arena, and a static execution order. One tick = step() of every
+// due block in schedule order, then update() of the due blocks that asked for it.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pneuma/block.hpp"
+#include "pneuma/core/diagnostics.hpp"
+#include "pneuma/core/graph_spec.hpp"
+#include "pneuma/core/plugin_loader.hpp"
+
+namespace pneuma {
+
+struct ParamInfo {
+  std::string name, kind, unit, def, range, doc;
+  bool required = false;
+};
+
+struct PortInfo {
+  std::string name;
+  PortType type;
+  std::string unit, doc;
+  void* port = nullptr;              ///< Input<T>* or Output<T>*
+  std::size_t slot = 0;              ///< first element in the arena of its kind
+  std::vector<std::size_t> depends;  ///< outputs: inputs it depends on directly
+  // inputs: where the value comes from
+  std::string source;  ///< as written: "blk.port", "blk.port[2]" or a constant
+  Location loc;
+  int src_block = -1, src_port = -1, src_elem = -1;  ///< -1 block: constant
+};
+
+struct BlockInstance {
+  std::string name, type;  ///< type is "library.type"
+  Location loc, type_loc;
+  PluginLibrary* library = nullptr;
+  std::unique_ptr<Block> block;
+  std::int64_t period_ticks = 1, offset_ticks = 0;
+  std::vector<PortInfo> inputs, outputs;
+  std::vector<ParamInfo> params;
+  bool uses_update = false;
+  bool drives_actuators = false;
+  int order = -1;  ///< position in the schedule
+};
+
+/// A typed view onto one logged signal (element `elem` of an output port).
+struct SignalRef {
+  std::string name;  ///< "blk.port" or "blk.port[i]"
+  Kind kind = Kind::real;
+  const void* ptr = nullptr;
+  double read() const {
+    switch (kind) {
+      case Kind::real: return *static_cast<const double*>(ptr);
+      case Kind::integer: return static_cast<double>(*static_cast<const std::int64_t*>(ptr));
+      case Kind::boolean: return *static_cast<const bool*>(ptr) ? 1.0 : 0.0;
+    }
+    return 0.0;
+  }
+};
+
+class Graph {
+ public:
+  ~Graph();
+  Graph(const Graph&) = delete;
+  Graph& operator=(const Graph&) = delete;
+
+  /// Loads and builds; throws GraphError with every diagnostic found.
+  static std::unique_ptr<Graph> from_file(const std::string& path, const LoadOptions& opts = {});
+  static std::unique_ptr<Graph> from_text(const std::string& text, const std::string& name = "<string>",
+                                          const LoadOptions& opts = {});
+  /// Builds from a read spec; errors go to `diags` and the result is null.
+  static std::unique_ptr<Graph> build(GraphSpec spec, Diagnostics& diags);
+
+  void activate();
+  /// One tick; may throw what a block throws (the runner turns it into a fault).
+  void tick() {
+    const Tick tk{n_, static_cast<double>(n_ * tick_ns_) * 1e-9};
+    for (Exec& e : exec_) {
+      current_ = &e;
+      if (--e.countdown == 0) {
+        e.countdown = e.period;
+        e.due = true;
+        e.block->step(tk);
+      } else {
+        e.due = false;
+      }
+    }
+    for (const std::size_t i : update_idx_) {
+      current_ = &exec_[i];
+      if (exec_[i].due) exec_[i].block->update(tk);
+    }
+    ++n_;
+  }
+  void deactivate();
+  /// The graph's safe state: on_fault() on every actuator block, in schedule order.
+  void enter_safe_state(const char* reason) noexcept;
+
+  std::int64_t ticks_done() const { return n_; }
+  std::int64_t tick_ns() const { return spec_.tick_ns; }
+  double tick_s() const { return static_cast<double>(spec_.tick_ns) * 1e-9; }
+  const GraphSpec& spec() const { return spec_; }
+  const std::vector<BlockInstance>& blocks() const { return blocks_; }
+  /// Block indices in execution order.
+  const std::vector<int>& schedule() const { return schedule_; }
+  FaultState& fault() { return fault_; }
+  /// The block that was running when tick() threw.
+  const Block* current_block() const { return current_ ? current_->block : nullptr; }
+  const BlockInstance* block_of(const void* block) const;
+  const BlockInstance* find_block(const std::string& name) const;
+
+  /// "blk.port", "blk.port[i]" (a vector port expands to its elements), "blk" (all its
+  /// outputs) or "all". Returns nullopt and sets `why` when the name is unknown.
+  std::optional<std::vector<SignalRef>> signals(const std::string& name, std::string& why) const;
+  /// Every library the graph holds (for status output).
+  const std::map<std::string, std::unique_ptr<PluginLibrary>>& libraries() const { return libs_; }
+
+ private:
+  Graph() = default;
+  struct Exec {
+    Block* block;
+    std::int64_t period;
+    std::int64_t countdown;
+    bool due;
+  };
+  friend class GraphBuilder;
+
+  std::map<std::string, std::unique_ptr<PluginLibrary>> libs_;  // outlives the blocks
+  GraphSpec spec_;
+  std::unique_ptr<double[]> reals_;
+  std::unique_ptr<std::int64_t[]> ints_;
+  std::unique_ptr<bool[]> bools_;
+  std::vector<BlockInstance> blocks_;
+  std::vector<int> schedule_;
+  std::vector<Exec> exec_;
+  std::vector<std::size_t> update_idx_;
+  std::int64_t tick_ns_ = 1000000;
+  std::int64_t n_ = 0;
+  FaultState fault_;
+  const Exec* current_ = nullptr;
+  bool active_ = false;
+};
+
+}  // namespace pneuma

@@ -1,0 +1,61 @@
+// The graph file, read: includes resolved, --set overrides applied, every top-level and
+// block key checked against what is accepted. Nothing is loaded or built here.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pneuma/core/diagnostics.hpp"
+#include "pneuma/core/yaml_tree.hpp"
+
+namespace pneuma {
+
+struct BlockSpec {
+  std::string name;
+  Location loc;  ///< of the block's name
+  std::string type;
+  Location type_loc;
+  std::int64_t period_ns = 0;  ///< 0 = the tick
+  Location period_loc;
+  std::int64_t offset_ns = 0;
+  Location offset_loc;
+  YNode params;  ///< map or null
+  YNode inputs;  ///< map or null
+};
+
+struct LogSpec {
+  bool all = false;
+  std::vector<std::pair<std::string, Location>> signals;
+  std::int64_t period_ns = 0;  ///< 0 = the tick
+  Location period_loc;
+  std::string file;  ///< empty = no file unless --log
+  Location loc;
+};
+
+struct GraphSpec {
+  std::string file;  ///< path as given ("<string>" for text)
+  std::string dir;   ///< folder that relative paths are resolved against
+  std::int64_t tick_ns = 1000000;
+  Location tick_loc;
+  std::optional<std::int64_t> duration_ns;
+  Location duration_loc;
+  std::uint64_t seed = 0;
+  std::vector<std::string> plugin_paths;
+  std::vector<BlockSpec> blocks;
+  LogSpec log;
+  YNode root;  ///< the merged document (for later sections such as swaps)
+};
+
+struct LoadOptions {
+  std::vector<std::string> sets;  ///< "block.param=value" or "path.to.key=value"
+  std::vector<std::string> plugin_paths;
+};
+
+/// Reads a graph file (with includes) or text; errors go to `diags`.
+GraphSpec read_graph_file(const std::string& path, const LoadOptions& opts, Diagnostics& diags);
+GraphSpec read_graph_text(const std::string& text, const std::string& name, const LoadOptions& opts,
+                          Diagnostics& diags);
+
+}  // namespace pneuma

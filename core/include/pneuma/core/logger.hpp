@@ -1,0 +1,111 @@
+// Logging without touching the real-time path: sample() copies the logged signals of a
+// tick into a preallocated ring; a writer thread formats and writes them. In simulation
+// the stepping thread waits when the ring is full (a deterministic, complete log); in
+// real time it drops the row and counts it, and the count is reported.
+#pragma once
+
+#include <atomic>
+#include <bit>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "pneuma/core/graph.hpp"
+
+namespace pneuma {
+
+class LogSink {
+ public:
+  virtual ~LogSink() = default;
+  virtual void header(const std::vector<std::string>& names) = 0;
+  /// One row: tick time in ns, then the raw values (double bits, int64 or 0/1).
+  virtual void row(std::int64_t t_ns, std::span<const std::uint64_t> values, std::span<const Kind> kinds) = 0;
+  virtual void flush() = 0;
+};
+
+/// CSV: header `t,blk.port,...`; t in seconds exact to the nanosecond; doubles in the
+/// shortest form that reads back to the same bits.
+class CsvSink final : public LogSink {
+ public:
+  explicit CsvSink(const std::string& path);  ///< throws std::runtime_error if it cannot open
+  ~CsvSink() override;
+  void header(const std::vector<std::string>& names) override;
+  void row(std::int64_t t_ns, std::span<const std::uint64_t> values, std::span<const Kind> kinds) override;
+  void flush() override;
+
+ private:
+  std::FILE* f_ = nullptr;
+  std::string path_;
+  std::vector<char> line_;
+};
+
+/// Keeps every column in memory (tests, reproduction).
+class MemorySink final : public LogSink {
+ public:
+  void header(const std::vector<std::string>& names) override;
+  void row(std::int64_t t_ns, std::span<const std::uint64_t> values, std::span<const Kind> kinds) override;
+  void flush() override {}
+  std::vector<std::string> names;
+  std::vector<double> t;
+  std::vector<std::vector<double>> columns;
+};
+
+enum class FullPolicy { wait, drop };
+
+class Logger {
+ public:
+  Logger(std::vector<SignalRef> columns, std::int64_t tick_ns, std::int64_t period_ticks, LogSink& sink,
+         FullPolicy policy, std::size_t capacity_rows = 8192);
+  ~Logger();
+  void start();
+  /// After tick n has run: copies the row if n is a logging tick. Real-time safe.
+  void sample(std::int64_t n) noexcept {
+    if (n % period_ != 0) return;
+    std::size_t h = head_.load(std::memory_order_relaxed);
+    while (h - tail_.load(std::memory_order_acquire) >= capacity_) {
+      if (policy_ == FullPolicy::drop) {
+        dropped_.fetch_add(1, std::memory_order_relaxed);
+        return;
+      }
+      std::this_thread::yield();
+    }
+    std::uint64_t* r = &ring_[(h & (capacity_ - 1)) * width_];
+    r[0] = static_cast<std::uint64_t>(n);
+    for (std::size_t c = 0; c < cols_.size(); ++c) {
+      const SignalRef& s = cols_[c];
+      std::uint64_t v = 0;
+      switch (s.kind) {
+        case Kind::real: v = std::bit_cast<std::uint64_t>(*static_cast<const double*>(s.ptr)); break;
+        case Kind::integer: v = static_cast<std::uint64_t>(*static_cast<const std::int64_t*>(s.ptr)); break;
+        case Kind::boolean: v = *static_cast<const bool*>(s.ptr) ? 1u : 0u; break;
+      }
+      r[c + 1] = v;
+    }
+    head_.store(h + 1, std::memory_order_release);
+  }
+  /// Writes everything queued, stops the writer and flushes the sink.
+  void stop();
+  std::uint64_t dropped() const { return dropped_.load(); }
+  std::uint64_t written() const { return written_.load(); }
+
+ private:
+  void writer();
+  std::vector<SignalRef> cols_;
+  std::vector<Kind> kinds_;
+  std::int64_t tick_ns_, period_;
+  LogSink& sink_;
+  FullPolicy policy_;
+  std::size_t capacity_, width_;
+  std::unique_ptr<std::uint64_t[]> ring_;
+  alignas(64) std::atomic<std::size_t> head_{0};
+  alignas(64) std::atomic<std::size_t> tail_{0};
+  std::atomic<bool> running_{false};
+  std::atomic<std::uint64_t> dropped_{0}, written_{0};
+  std::thread thread_;
+};
+
+}  // namespace pneuma

@@ -1,0 +1,278 @@
+#include "config_impl.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "pneuma/core/units.hpp"
+#include "pneuma/plugin.hpp"
+
+namespace pneuma::detail {
+
+namespace {
+
+std::string num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+std::string range_str(double lo, double hi) {
+  if (std::isinf(lo) && std::isinf(hi)) return "";
+  return "[" + num(lo) + ", " + num(hi) + "]";
+}
+
+std::string list_str(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& e : v) s += (s.empty() ? "" : ", ") + e;
+  return s;
+}
+
+}  // namespace
+
+ConfigImpl::ConfigImpl(BlockInstance& inst, const YNode& params, Diagnostics& diags, std::uint64_t graph_seed,
+                       std::int64_t tick_ns, bool describing)
+    : inst_(inst), params_(params), diags_(diags), graph_seed_(graph_seed), tick_ns_(tick_ns),
+      describing_(describing) {}
+
+const YNode* ConfigImpl::value(std::string_view name) {
+  consumed_.insert(std::string(name));
+  return params_.is_map() ? params_.find(name) : nullptr;
+}
+
+std::string ConfigImpl::where(std::string_view param) const {
+  return "block '" + inst_.name + "' (" + inst_.type + "): parameter '" + std::string(param) + "'";
+}
+
+void ConfigImpl::bad(const YNode& at, std::string_view param, const std::string& msg) {
+  diags_.error(at.loc, where(param) + ": " + msg);
+  failed_ = true;
+}
+
+void ConfigImpl::record(std::string_view name, std::string kind, std::string unit, std::string def,
+                        std::string range, std::string doc, bool required) {
+  for (const auto& p : inst_.params)
+    if (p.name == name) {
+      error("declares parameter '" + std::string(name) + "' twice");
+      return;
+    }
+  inst_.params.push_back({std::string(name), std::move(kind), std::move(unit), std::move(def), std::move(range),
+                          std::move(doc), required});
+}
+
+void ConfigImpl::error(std::string message) {
+  diags_.error(inst_.loc, "block '" + inst_.name + "' (" + inst_.type + "): " + message);
+  failed_ = true;
+}
+
+std::uint64_t ConfigImpl::seed() const {
+  return detail::mix(detail::fnv1a(inst_.name.c_str()), graph_seed_ * 0x9E3779B97F4A7C15ull + 1);
+}
+
+double ConfigImpl::real(std::string_view name, const Real& spec) {
+  record(name, "real", spec.unit, spec.def ? num(*spec.def) : "", range_str(spec.min, spec.max), spec.doc, !spec.def);
+  const YNode* v = value(name);
+  double fallback = spec.def.value_or(std::isfinite(spec.min) ? spec.min : (std::isfinite(spec.max) ? spec.max : 0.0));
+  if (v == nullptr || describing_) {
+    if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "'" +
+                                         (spec.unit.empty() ? "" : " (in " + spec.unit + ")") +
+                                         (spec.doc.empty() ? "" : ": " + spec.doc));
+    return fallback;
+  }
+  if (!v->is_scalar()) {
+    bad(*v, name, std::string("expected a number") + (spec.unit.empty() ? "" : " in " + spec.unit) + ", found " +
+                      v->type_name());
+    return fallback;
+  }
+  std::string why;
+  auto x = convert_to(v->scalar, spec.unit, why);
+  if (!x) {
+    bad(*v, name, why + ", got '" + v->scalar + "'");
+    return fallback;
+  }
+  if (std::isnan(*x) || *x < spec.min || *x > spec.max) {
+    bad(*v, name, "value " + v->scalar + " is out of range " + range_str(spec.min, spec.max) +
+                      (spec.unit.empty() ? "" : " " + spec.unit));
+    return fallback;
+  }
+  return *x;
+}
+
+std::int64_t ConfigImpl::integer(std::string_view name, const Integer& spec) {
+  const bool lo = spec.min != std::numeric_limits<std::int64_t>::min();
+  const bool hi = spec.max != std::numeric_limits<std::int64_t>::max();
+  std::string range = (lo || hi) ? "[" + (lo ? std::to_string(spec.min) : std::string("-inf")) + ", " +
+                                       (hi ? std::to_string(spec.max) : std::string("inf")) + "]"
+                                 : "";
+  record(name, "integer", "", spec.def ? std::to_string(*spec.def) : "", range, spec.doc, !spec.def);
+  const YNode* v = value(name);
+  std::int64_t fallback = spec.def.value_or(lo ? spec.min : 0);
+  if (v == nullptr || describing_) {
+    if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "' (an integer)");
+    return fallback;
+  }
+  std::int64_t x = 0;
+  const auto& s = v->scalar;
+  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  if (!v->is_scalar() || ec != std::errc() || p != s.data() + s.size()) {
+    bad(*v, name, "expected an integer, got '" + (v->is_scalar() ? s : std::string(v->type_name())) + "'");
+    return fallback;
+  }
+  if (x < spec.min || x > spec.max) {
+    bad(*v, name, "value " + s + " is out of range " + range);
+    return fallback;
+  }
+  return x;
+}
+
+bool ConfigImpl::flag(std::string_view name, const Flag& spec) {
+  record(name, "flag", "", spec.def ? (*spec.def ? "true" : "false") : "", "", spec.doc, !spec.def);
+  const YNode* v = value(name);
+  if (v == nullptr || describing_) {
+    if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "' (true or false)");
+    return spec.def.value_or(false);
+  }
+  const auto& s = v->scalar;
+  if (v->is_scalar() && (s == "true" || s == "yes" || s == "on")) return true;
+  if (v->is_scalar() && (s == "false" || s == "no" || s == "off")) return false;
+  bad(*v, name, "expected true or false, got '" + (v->is_scalar() ? s : std::string(v->type_name())) + "'");
+  return spec.def.value_or(false);
+}
+
+std::string ConfigImpl::choice(std::string_view name, const Choice& spec) {
+  record(name, "choice", "", spec.def.value_or(""), "{" + list_str(spec.choices) + "}", spec.doc, !spec.def);
+  const YNode* v = value(name);
+  std::string fallback = spec.def.value_or(spec.choices.empty() ? "" : spec.choices.front());
+  if (v == nullptr || describing_) {
+    if (!spec.def && !describing_)
+      error("missing required parameter '" + std::string(name) + "' (one of: " + list_str(spec.choices) + ")");
+    return fallback;
+  }
+  if (v->is_scalar())
+    for (const auto& c : spec.choices)
+      if (c == v->scalar) return c;
+  bad(*v, name, "expected one of: " + list_str(spec.choices) + "; got '" +
+                    (v->is_scalar() ? v->scalar : std::string(v->type_name())) + "'");
+  return fallback;
+}
+
+std::vector<double> ConfigImpl::reals(std::string_view name, const Reals& spec) {
+  std::string def;
+  if (spec.def) {
+    def = "[";
+    for (std::size_t i = 0; i < spec.def->size(); ++i) def += (i ? ", " : "") + num((*spec.def)[i]);
+    def += "]";
+  }
+  std::string kind = spec.size ? "real[" + std::to_string(spec.size) + "]" : "real[]";
+  record(name, kind, spec.unit, def, range_str(spec.min, spec.max), spec.doc, !spec.def);
+  const YNode* v = value(name);
+  std::vector<double> fallback = spec.def.value_or(std::vector<double>(spec.size ? spec.size : 1, 0.0));
+  if (v == nullptr || describing_) {
+    if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "' (a list of numbers)");
+    return fallback;
+  }
+  if (!v->is_seq()) {
+    bad(*v, name, "expected a list of numbers such as [1, 2, 3], found " + std::string(v->type_name()));
+    return fallback;
+  }
+  if ((spec.size && v->seq.size() != spec.size) || v->seq.empty()) {
+    bad(*v, name, "expected " + (spec.size ? std::to_string(spec.size) : std::string("at least one")) +
+                      " numbers, got " + std::to_string(v->seq.size()));
+    return fallback;
+  }
+  std::vector<double> out;
+  for (const auto& e : v->seq) {
+    std::string why;
+    auto x = e.is_scalar() ? convert_to(e.scalar, spec.unit, why) : std::nullopt;
+    if (!x) {
+      bad(e, name, (why.empty() ? std::string("expected a number") : why) + ", got '" + e.scalar + "'");
+      return fallback;
+    }
+    if (std::isnan(*x) || *x < spec.min || *x > spec.max) {
+      bad(e, name, "element " + e.scalar + " is out of range " + range_str(spec.min, spec.max));
+      return fallback;
+    }
+    out.push_back(*x);
+  }
+  return out;
+}
+
+std::string ConfigImpl::text(std::string_view name, const Text& spec) {
+  record(name, "text", "", spec.def.value_or(""), "", spec.doc, !spec.def);
+  const YNode* v = value(name);
+  if (v == nullptr || describing_) {
+    if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "' (text)");
+    return spec.def.value_or("");
+  }
+  if (!v->is_scalar()) {
+    bad(*v, name, "expected text, found " + std::string(v->type_name()));
+    return spec.def.value_or("");
+  }
+  return v->scalar;
+}
+
+void ConfigImpl::state(std::string_view name, std::span<double> values, std::string_view doc) {
+  inst_.block->state_entries().push_back({std::string(name), values, std::string(doc)});
+}
+
+void ConfigImpl::declare_input(std::string_view name, Kind kind, const PortDoc& doc, void* port) {
+  for (const auto& p : inputs_)
+    if (p.name == name) return error("declares input '" + std::string(name) + "' twice");
+  if (doc.size == 0) return error("input '" + std::string(name) + "' has size 0");
+  PortInfo p;
+  p.name = std::string(name);
+  p.type = {kind, doc.size};
+  p.unit = doc.unit;
+  p.doc = doc.doc;
+  p.port = port;
+  inputs_.push_back(std::move(p));
+}
+
+void ConfigImpl::declare_output(std::string_view name, Kind kind, const OutputDoc& doc, void* port) {
+  for (const auto& o : outputs_)
+    if (o.info.name == name) return error("declares output '" + std::string(name) + "' twice");
+  if (doc.size == 0) return error("output '" + std::string(name) + "' has size 0");
+  OutputDecl o;
+  o.info.name = std::string(name);
+  o.info.type = {kind, doc.size};
+  o.info.unit = doc.unit;
+  o.info.doc = doc.doc;
+  o.info.port = port;
+  o.depends_on = doc.depends_on;
+  outputs_.push_back(std::move(o));
+}
+
+void ConfigImpl::finish() {
+  if (params_.is_map() && !describing_) {
+    std::vector<std::string> known;
+    for (const auto& p : inst_.params) known.push_back(p.name);
+    for (const auto& [k, v] : params_.map)
+      if (!consumed_.contains(k.scalar)) {
+        diags_.error(k.loc, "block '" + inst_.name + "' (" + inst_.type + ") has no parameter '" + k.scalar + "'" +
+                                (known.empty() ? "; it takes none" : "; parameters: " + list_str(known)));
+        failed_ = true;
+      }
+  }
+  inst_.inputs = std::move(inputs_);
+  inst_.outputs.clear();
+  for (auto& o : outputs_) {
+    if (!o.depends_on) {
+      for (std::size_t i = 0; i < inst_.inputs.size(); ++i) o.info.depends.push_back(i);
+    } else {
+      for (const auto& dep : *o.depends_on) {
+        bool found = false;
+        for (std::size_t i = 0; i < inst_.inputs.size(); ++i)
+          if (inst_.inputs[i].name == dep) {
+            o.info.depends.push_back(i);
+            found = true;
+          }
+        if (!found) error("output '" + o.info.name + "' depends on unknown input '" + dep + "'");
+      }
+    }
+    inst_.outputs.push_back(std::move(o.info));
+  }
+}
+
+}  // namespace pneuma::detail

@@ -1,0 +1,23 @@
+#include "pneuma/core/diagnostics.hpp"
+
+#include <sstream>
+
+namespace pneuma {
+
+std::string Diagnostic::str() const {
+  std::string s = loc.file.empty() ? std::string("<graph>") : loc.file;
+  s += ':' + std::to_string(loc.line) + ':' + std::to_string(loc.col) + ": error: " + message;
+  return s;
+}
+
+void Diagnostics::print(std::ostream& os) const {
+  for (const auto& d : list_) os << d.str() << '\n';
+}
+
+std::string Diagnostics::str() const {
+  std::ostringstream os;
+  print(os);
+  return os.str();
+}
+
+}  // namespace pneuma

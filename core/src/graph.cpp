@@ -1,0 +1,122 @@
+#include "pneuma/core/graph.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+namespace pneuma {
+
+Graph::~Graph() {
+  if (active_) {
+    try {
+      deactivate();
+    } catch (...) {
+    }
+  }
+  exec_.clear();
+  blocks_.clear();  // instances go before the libraries that hold their code
+}
+
+void Graph::activate() {
+  n_ = 0;
+  fault_ = {};
+  for (auto& inst : blocks_) {
+    for (auto& o : inst.outputs) {
+      // outputs start at zero so that a block computed from state reads defined values
+      switch (o.type.kind) {
+        case Kind::real: std::fill_n(&reals_[o.slot], o.type.size, 0.0); break;
+        case Kind::integer: std::fill_n(&ints_[o.slot], o.type.size, 0); break;
+        case Kind::boolean: std::fill_n(&bools_[o.slot], o.type.size, false); break;
+      }
+    }
+  }
+  for (int b : schedule_) blocks_[b].block->activate();
+  for (std::size_t k = 0; k < exec_.size(); ++k) {
+    const auto& inst = blocks_[schedule_[k]];
+    exec_[k].countdown = inst.offset_ticks + 1;
+    exec_[k].due = false;
+  }
+  active_ = true;
+}
+
+void Graph::deactivate() {
+  if (!active_) return;
+  active_ = false;
+  for (auto it = schedule_.rbegin(); it != schedule_.rend(); ++it) blocks_[*it].block->deactivate();
+}
+
+void Graph::enter_safe_state(const char* reason) noexcept {
+  for (int b : schedule_)
+    if (blocks_[b].drives_actuators) blocks_[b].block->on_fault(reason);
+}
+
+const BlockInstance* Graph::block_of(const void* block) const {
+  for (const auto& b : blocks_)
+    if (b.block.get() == block) return &b;
+  return nullptr;
+}
+
+const BlockInstance* Graph::find_block(const std::string& name) const {
+  for (const auto& b : blocks_)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+std::optional<std::vector<SignalRef>> Graph::signals(const std::string& name, std::string& why) const {
+  std::vector<SignalRef> out;
+  auto add_port = [&](const BlockInstance& b, const PortInfo& o, int elem) {
+    const void* base = nullptr;
+    for (std::uint32_t i = 0; i < o.type.size; ++i) {
+      if (elem >= 0 && static_cast<std::uint32_t>(elem) != i) continue;
+      switch (o.type.kind) {
+        case Kind::real: base = &reals_[o.slot + i]; break;
+        case Kind::integer: base = &ints_[o.slot + i]; break;
+        case Kind::boolean: base = &bools_[o.slot + i]; break;
+      }
+      std::string n = b.name + "." + o.name;
+      if (o.type.size > 1) n += "[" + std::to_string(i) + "]";
+      out.push_back({n, o.type.kind, base});
+    }
+  };
+  if (name == "all") {
+    for (const auto& b : blocks_)
+      for (const auto& o : b.outputs) add_port(b, o, -1);
+    return out;
+  }
+  const auto dot = name.find('.');
+  const std::string bname = name.substr(0, dot);
+  const BlockInstance* b = find_block(bname);
+  if (b == nullptr) {
+    why = "no block named '" + bname + "'";
+    return std::nullopt;
+  }
+  if (dot == std::string::npos) {
+    for (const auto& o : b->outputs) add_port(*b, o, -1);
+    return out;
+  }
+  std::string pname = name.substr(dot + 1);
+  int elem = -1;
+  if (auto br = pname.find('['); br != std::string::npos && pname.back() == ']') {
+    std::string idx = pname.substr(br + 1, pname.size() - br - 2);
+    auto [p, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), elem);
+    if (ec != std::errc() || elem < 0) {
+      why = "bad element index in '" + name + "'";
+      return std::nullopt;
+    }
+    pname = pname.substr(0, br);
+  }
+  for (const auto& o : b->outputs)
+    if (o.name == pname) {
+      if (elem >= static_cast<int>(o.type.size)) {
+        why = "index " + std::to_string(elem) + " out of range for '" + bname + "." + pname + "' (" + to_string(o.type) + ")";
+        return std::nullopt;
+      }
+      add_port(*b, o, elem);
+      return out;
+    }
+  std::string outs;
+  for (const auto& o : b->outputs) outs += (outs.empty() ? "" : ", ") + o.name;
+  why = "block '" + bname + "' has no output '" + pname + "'; outputs: " + (outs.empty() ? "none" : outs);
+  return std::nullopt;
+}
+
+}  // namespace pneuma

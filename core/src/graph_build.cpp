@@ -1,0 +1,315 @@
+// Graph::build: instantiate, configure, bind, wire and schedule.
+#include <algorithm>
+#include <charconv>
+#include <set>
+
+#include "config_impl.hpp"
+#include "pneuma/core/graph.hpp"
+#include "pneuma/core/units.hpp"
+#include "schedule.hpp"
+
+namespace pneuma {
+
+namespace {
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& e : v) s += (s.empty() ? "" : ", ") + e;
+  return s;
+}
+
+struct SourceRef {
+  std::string block, port;
+  int elem = -1;
+};
+
+// "blk.port" or "blk.port[3]"; nullopt when the text is not of that shape.
+std::optional<SourceRef> parse_source(const std::string& s) {
+  auto dot = s.find('.');
+  if (dot == std::string::npos || dot == 0) return std::nullopt;
+  SourceRef r;
+  r.block = s.substr(0, dot);
+  std::string rest = s.substr(dot + 1);
+  auto br = rest.find('[');
+  if (br != std::string::npos) {
+    if (rest.back() != ']') return std::nullopt;
+    std::string idx = rest.substr(br + 1, rest.size() - br - 2);
+    int e = 0;
+    auto [p, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), e);
+    if (ec != std::errc() || p != idx.data() + idx.size() || e < 0) return std::nullopt;
+    r.elem = e;
+    rest = rest.substr(0, br);
+  }
+  if (rest.empty() || !std::all_of(r.block.begin(), r.block.end(), [](char c) { return std::isalnum((unsigned char)c) || c == '_'; }))
+    return std::nullopt;
+  r.port = rest;
+  return r;
+}
+
+}  // namespace
+
+class GraphBuilder {
+ public:
+  GraphBuilder(Graph& g, Diagnostics& d) : g_(g), d_(d) {}
+
+  bool run(PluginLoader& loader) {
+    const auto& spec = g_.spec_;
+    g_.tick_ns_ = spec.tick_ns;
+    for (const auto& bs : spec.blocks) instantiate(bs, loader);
+    if (!allocate()) return false;
+    for (std::size_t b = 0; b < g_.blocks_.size(); ++b) wire(b, spec.blocks[b]);
+    if (!d_.empty()) return false;
+    g_.schedule_ = detail::compute_schedule(g_.blocks_, d_);
+    if (!d_.empty()) return false;
+    for (std::size_t k = 0; k < g_.schedule_.size(); ++k) {
+      auto& inst = g_.blocks_[g_.schedule_[k]];
+      inst.order = static_cast<int>(k);
+      g_.exec_.push_back({inst.block.get(), inst.period_ticks, inst.offset_ticks + 1, false});
+      if (inst.uses_update) g_.update_idx_.push_back(k);
+    }
+    return true;
+  }
+
+ private:
+  void instantiate(const BlockSpec& bs, PluginLoader& loader) {
+    BlockInstance inst;
+    inst.name = bs.name;
+    inst.type = bs.type;
+    inst.loc = bs.loc;
+    inst.type_loc = bs.type_loc;
+    const auto tick = g_.spec_.tick_ns;
+    if (bs.period_ns != 0) {
+      if (bs.period_ns <= 0 || bs.period_ns % tick != 0)
+        d_.error(bs.period_loc, "block '" + bs.name + "': period " + format_duration(bs.period_ns) +
+                                    " is not a positive whole multiple of the tick (" + format_duration(tick) + ")");
+      else
+        inst.period_ticks = bs.period_ns / tick;
+    }
+    if (bs.offset_ns != 0) {
+      if (bs.offset_ns < 0 || bs.offset_ns % tick != 0 || bs.offset_ns / tick >= inst.period_ticks)
+        d_.error(bs.offset_loc, "block '" + bs.name + "': offset " + format_duration(bs.offset_ns) +
+                                    " must be a whole multiple of the tick (" + format_duration(tick) +
+                                    ") smaller than the period (" + format_duration(inst.period_ticks * tick) + ")");
+      else
+        inst.offset_ticks = bs.offset_ns / tick;
+    }
+    const BlockType* bt = nullptr;
+    if (auto dot = bs.type.find('.'); dot != std::string::npos && !bs.type.empty()) {
+      const std::string lib = bs.type.substr(0, dot), tname = bs.type.substr(dot + 1);
+      try {
+        inst.library = &loader.get(lib);
+        bt = inst.library->find(tname);
+      } catch (const std::exception& e) {
+        if (!loader.locate(lib)) unknown_type(bs, loader, e.what());
+        else d_.error(bs.type_loc, "block '" + bs.name + "': " + std::string(e.what()));
+      }
+      if (inst.library && bt == nullptr) unknown_type(bs, loader, "");
+    }
+    if (bt != nullptr) {
+      inst.block = bt->make();
+      inst.block->attach_fault_state(&g_.fault_);
+      detail::ConfigImpl cfg(inst, bs.params, d_, g_.spec_.seed, tick, false);
+      try {
+        inst.block->configure(cfg);
+      } catch (const std::exception& e) {
+        cfg.error(std::string("configure failed: ") + e.what());
+      }
+      cfg.finish();
+      if (cfg.failed()) inst.block.reset();
+    }
+    g_.blocks_.push_back(std::move(inst));
+  }
+
+  void unknown_type(const BlockSpec& bs, PluginLoader& loader, const std::string& cause) {
+    std::vector<std::string> known;
+    for (PluginLibrary* lib : loader.load_all())
+      for (const auto& t : lib->types()) known.push_back(lib->name() + "." + t.name);
+    std::sort(known.begin(), known.end());
+    d_.error(bs.type_loc, "block '" + bs.name + "': unknown block type '" + bs.type + "'" +
+                              (cause.empty() ? "" : " (" + cause + ")") + "; known types: " +
+                              (known.empty() ? "none found" : join(known)));
+  }
+
+  // Sizes the arenas for every output and every constant input, then binds outputs.
+  bool allocate() {
+    std::size_t n[3] = {0, 0, 0};
+    for (const auto& inst : g_.blocks_) {
+      if (!inst.block) continue;
+      for (const auto& o : inst.outputs) n[static_cast<int>(o.type.kind)] += o.type.size;
+      for (const auto& i : inst.inputs) n[static_cast<int>(i.type.kind)] += i.type.size;  // room for constants
+    }
+    g_.reals_ = std::make_unique<double[]>(n[0] + 1);
+    g_.ints_ = std::make_unique<std::int64_t[]>(n[1] + 1);
+    g_.bools_ = std::make_unique<bool[]>(n[2] + 1);
+    std::size_t used[3] = {0, 0, 0};
+    for (auto& inst : g_.blocks_) {
+      if (!inst.block) continue;
+      for (auto& o : inst.outputs) {
+        auto k = static_cast<int>(o.type.kind);
+        o.slot = used[k];
+        used[k] += o.type.size;
+        attach_output(o);
+      }
+    }
+    next_const_[0] = used[0];
+    next_const_[1] = used[1];
+    next_const_[2] = used[2];
+    return true;
+  }
+
+  void attach_output(PortInfo& o) {
+    switch (o.type.kind) {
+      case Kind::real: static_cast<Output<double>*>(o.port)->attach(&g_.reals_[o.slot], o.type.size); break;
+      case Kind::integer: static_cast<Output<std::int64_t>*>(o.port)->attach(&g_.ints_[o.slot], o.type.size); break;
+      case Kind::boolean: static_cast<Output<bool>*>(o.port)->attach(&g_.bools_[o.slot], o.type.size); break;
+    }
+  }
+
+  void attach_input(PortInfo& in, Kind kind, std::size_t slot) {
+    switch (kind) {
+      case Kind::real: static_cast<Input<double>*>(in.port)->attach(&g_.reals_[slot], in.type.size); break;
+      case Kind::integer: static_cast<Input<std::int64_t>*>(in.port)->attach(&g_.ints_[slot], in.type.size); break;
+      case Kind::boolean: static_cast<Input<bool>*>(in.port)->attach(&g_.bools_[slot], in.type.size); break;
+    }
+  }
+
+  bool constant(PortInfo& in, const YNode& v, const std::string& who) {
+    const auto k = static_cast<int>(in.type.kind);
+    std::vector<const YNode*> elems;
+    if (v.is_seq()) for (const auto& e : v.seq) elems.push_back(&e);
+    else elems.push_back(&v);
+    if (elems.size() != in.type.size) {
+      d_.error(v.loc, who + " is " + to_string(in.type) + "; a constant for it needs " + std::to_string(in.type.size) +
+                          " value(s), got " + std::to_string(elems.size()));
+      return false;
+    }
+    const std::size_t slot = next_const_[k];
+    for (std::size_t i = 0; i < elems.size(); ++i) {
+      const std::string& s = elems[i]->scalar;
+      bool ok = elems[i]->is_scalar();
+      if (in.type.kind == Kind::real) {
+        std::string why;
+        auto x = ok ? convert_to(s, in.unit, why) : std::nullopt;
+        ok = x.has_value();
+        if (ok) g_.reals_[slot + i] = *x;
+      } else if (in.type.kind == Kind::integer) {
+        std::int64_t x = 0;
+        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+        ok = ok && ec == std::errc() && p == s.data() + s.size();
+        if (ok) g_.ints_[slot + i] = x;
+      } else {
+        ok = ok && (s == "true" || s == "false");
+        if (ok) g_.bools_[slot + i] = s == "true";
+      }
+      if (!ok) {
+        d_.error(elems[i]->loc, who + " (" + to_string(in.type) + "): '" + s +
+                                    "' is neither BLOCK.PORT nor a constant of that type");
+        return false;
+      }
+    }
+    next_const_[k] += in.type.size;
+    in.source = v.is_seq() ? "[constant]" : v.scalar;
+    attach_input(in, in.type.kind, slot);
+    return true;
+  }
+
+  void wire(std::size_t b, const BlockSpec& bs) {
+    auto& inst = g_.blocks_[b];
+    if (!inst.block) return;
+    std::set<std::string> known;
+    for (auto& in : inst.inputs) {
+      known.insert(in.name);
+      const std::string who = "block '" + inst.name + "': input '" + in.name + "'";
+      const YNode* v = bs.inputs.is_map() ? bs.inputs.find(in.name) : nullptr;
+      if (v == nullptr) {
+        d_.error(bs.inputs.is_map() ? bs.inputs.loc : inst.loc,
+                 who + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
+                     ") is not connected; add 'inputs: {" + in.name + ": BLOCK.PORT}'");
+        continue;
+      }
+      in.loc = v->loc;
+      auto ref = v->is_scalar() ? parse_source(v->scalar) : std::nullopt;
+      if (!ref) {
+        constant(in, *v, who);
+        continue;
+      }
+      in.source = v->scalar;
+      auto src = std::find_if(g_.blocks_.begin(), g_.blocks_.end(), [&](const auto& x) { return x.name == ref->block; });
+      if (src == g_.blocks_.end()) {
+        d_.error(v->loc, who + ": no block named '" + ref->block + "'");
+        continue;
+      }
+      if (!src->block) continue;  // its own error was reported
+      auto port = std::find_if(src->outputs.begin(), src->outputs.end(), [&](const auto& o) { return o.name == ref->port; });
+      if (port == src->outputs.end()) {
+        std::vector<std::string> outs;
+        for (const auto& o : src->outputs) outs.push_back(o.name + " (" + to_string(o.type) + ")");
+        d_.error(v->loc, who + ": block '" + src->name + "' (" + src->type + ") has no output '" + ref->port +
+                             "'; outputs: " + (outs.empty() ? "none" : join(outs)));
+        continue;
+      }
+      PortType st = port->type;
+      std::size_t slot = port->slot;
+      if (ref->elem >= 0) {
+        if (ref->elem >= static_cast<int>(st.size)) {
+          d_.error(v->loc, who + ": index " + std::to_string(ref->elem) + " is out of range for '" + src->name + "." +
+                               port->name + "' (" + to_string(st) + ")");
+          continue;
+        }
+        slot += static_cast<std::size_t>(ref->elem);
+        st.size = 1;
+      }
+      if (!(st == in.type)) {
+        d_.error(v->loc, "type mismatch: " + who + " is " + to_string(in.type) + " but '" + v->scalar + "' is " +
+                             to_string(st) + (st.kind == in.type.kind && ref->elem < 0 && st.size > 1 && in.type.size == 1
+                                                  ? "; select an element with " + v->scalar + "[i]"
+                                                  : ""));
+        continue;
+      }
+      in.src_block = static_cast<int>(src - g_.blocks_.begin());
+      in.src_port = static_cast<int>(port - src->outputs.begin());
+      in.src_elem = ref->elem;
+      attach_input(in, st.kind, slot);
+    }
+    if (bs.inputs.is_map())
+      for (const auto& [k, v] : bs.inputs.map)
+        if (!known.contains(k.scalar)) {
+          std::vector<std::string> ins;
+          for (const auto& in : inst.inputs) ins.push_back(in.name);
+          d_.error(k.loc, "block '" + inst.name + "' (" + inst.type + ") has no input '" + k.scalar +
+                              "'; inputs: " + (ins.empty() ? "none" : join(ins)));
+        }
+  }
+
+  Graph& g_;
+  Diagnostics& d_;
+  std::size_t next_const_[3] = {0, 0, 0};
+};
+
+std::unique_ptr<Graph> Graph::build(GraphSpec spec, Diagnostics& diags) {
+  PluginLoader loader(spec.plugin_paths);  // declared first: unloads after the graph is gone
+  std::unique_ptr<Graph> g(new Graph());
+  g->spec_ = std::move(spec);
+  GraphBuilder b(*g, diags);
+  if (!b.run(loader) || !diags.empty()) return nullptr;
+  g->libs_ = std::move(loader.loaded());
+  return g;
+}
+
+std::unique_ptr<Graph> Graph::from_file(const std::string& path, const LoadOptions& opts) {
+  Diagnostics d;
+  GraphSpec spec = read_graph_file(path, opts, d);
+  auto g = build(std::move(spec), d);
+  if (!g) throw GraphError(std::move(d));
+  return g;
+}
+
+std::unique_ptr<Graph> Graph::from_text(const std::string& text, const std::string& name, const LoadOptions& opts) {
+  Diagnostics d;
+  GraphSpec spec = read_graph_text(text, name, opts, d);
+  auto g = build(std::move(spec), d);
+  if (!g) throw GraphError(std::move(d));
+  return g;
+}
+
+}  // namespace pneuma

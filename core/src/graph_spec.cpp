@@ -1,0 +1,267 @@
+#include "pneuma/core/graph_spec.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <functional>
+
+#include "pneuma/core/units.hpp"
+
+namespace pneuma {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& e : v) s += (s.empty() ? "" : ", ") + e;
+  return s;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+void check_keys(const YNode& map, const std::vector<std::string>& allowed, const std::string& where,
+                Diagnostics& diags) {
+  for (const auto& [k, v] : map.map)
+    if (std::find(allowed.begin(), allowed.end(), k.scalar) == allowed.end())
+      diags.error(k.loc, "unknown key '" + k.scalar + "' in " + where + "; expected one of: " + join(allowed));
+}
+
+YNode load_with_includes(const std::string& path, Diagnostics& diags, const Location& from,
+                         std::vector<std::string>& stack) {
+  std::error_code ec;
+  std::string canon = fs::weakly_canonical(path, ec).string();
+  if (std::find(stack.begin(), stack.end(), canon) != stack.end()) {
+    diags.error(from, "include cycle: '" + path + "' includes itself");
+    return {};
+  }
+  YNode root = load_yaml_file(path, diags, from);
+  if (!root.is_map()) return root;
+  const YNode* inc = root.find("include");
+  if (inc == nullptr) return root;
+  stack.push_back(canon);
+  YNode base;
+  base.type = YNode::Type::map;
+  base.loc = root.loc;
+  std::vector<const YNode*> files;
+  if (inc->is_scalar()) files.push_back(inc);
+  else if (inc->is_seq())
+    for (const auto& e : inc->seq) files.push_back(&e);
+  else
+    diags.error(inc->loc, "'include' expects a file name or a list of file names");
+  const fs::path dir = fs::path(path).parent_path();
+  for (const YNode* f : files) {
+    if (!f->is_scalar()) {
+      diags.error(f->loc, "'include' entries must be file names");
+      continue;
+    }
+    fs::path p = fs::path(f->scalar);
+    if (p.is_relative()) p = dir / p;
+    YNode sub = load_with_includes(p.string(), diags, f->loc, stack);
+    if (sub.is_map()) merge_into(base, sub);
+    else if (!sub.is_null()) diags.error(f->loc, "included file '" + f->scalar + "' is not a map of graph keys");
+  }
+  stack.pop_back();
+  root.erase("include");
+  merge_into(base, root);
+  return base;
+}
+
+void apply_set(YNode& root, const std::string& set, Diagnostics& diags) {
+  const Location cli{"<command line>", 1, 1};
+  const auto eq = set.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    diags.error(cli, "--set expects KEY=VALUE (e.g. gain.k=2 or duration=5s), got '" + set + "'");
+    return;
+  }
+  std::vector<std::string> path;
+  std::string key = set.substr(0, eq);
+  for (std::size_t s = 0;;) {
+    std::size_t d = key.find('.', s);
+    path.push_back(key.substr(s, d == std::string::npos ? std::string::npos : d - s));
+    if (d == std::string::npos) break;
+    s = d + 1;
+  }
+  if (std::any_of(path.begin(), path.end(), [](const std::string& p) { return p.empty(); })) {
+    diags.error(cli, "--set '" + set + "': empty component in '" + key + "'");
+    return;
+  }
+  if (!root.is_map()) return;
+  const YNode* blocks = root.find("blocks");
+  if (path.size() == 2 && blocks && blocks->is_map() && blocks->find(path[0]) != nullptr)
+    path = {"blocks", path[0], "params", path[1]};
+  else if (path.size() == 2 && path[0] != "log" && path[0] != "blocks") {
+    diags.error(cli, "--set '" + set + "': no block named '" + path[0] + "' (BLOCK.PARAM=VALUE)");
+    return;
+  }
+  YNode value = parse_yaml(set.substr(eq + 1), "<command line>", diags, 0, static_cast<int>(eq + 1));
+  YNode* n = &root;
+  for (const auto& p : path) n = &n->at_or_insert(p, value.loc);
+  *n = std::move(value);
+}
+
+std::optional<std::int64_t> duration_value(const YNode& n, const std::string& what, Diagnostics& diags) {
+  if (!n.is_scalar()) {
+    diags.error(n.loc, "'" + what + "' expects a duration such as 1ms or 20s, found " + n.type_name());
+    return std::nullopt;
+  }
+  std::string why;
+  auto ns = parse_duration_ns(n.scalar, why);
+  if (!ns) diags.error(n.loc, "'" + what + "': " + why);
+  return ns;
+}
+
+void read_block(const YNode& key, const YNode& body, GraphSpec& g, Diagnostics& diags) {
+  BlockSpec b;
+  b.name = key.scalar;
+  b.loc = key.loc;
+  if (!is_identifier(b.name))
+    diags.error(key.loc, "block name '" + b.name + "' must be an identifier (letters, digits, _)");
+  if (!body.is_map()) {
+    diags.error(body.loc, "block '" + b.name + "' expects a map with type, params, inputs; found " + body.type_name());
+    return;
+  }
+  check_keys(body, {"type", "period", "offset", "params", "inputs"}, "block '" + b.name + "'", diags);
+  const YNode* type = body.find("type");
+  if (type == nullptr || !type->is_scalar() || type->scalar.empty()) {
+    diags.error(type ? type->loc : key.loc, "block '" + b.name + "' needs 'type: LIBRARY.TYPE' (e.g. basic.gain)");
+  } else {
+    b.type = type->scalar;
+    b.type_loc = type->loc;
+    if (b.type.find('.') == std::string::npos || b.type.front() == '.' || b.type.back() == '.')
+      diags.error(type->loc, "block '" + b.name + "': type '" + b.type + "' must be LIBRARY.TYPE (e.g. basic.gain)");
+  }
+  if (const YNode* p = body.find("period")) {
+    b.period_loc = p->loc;
+    if (auto ns = duration_value(*p, "period", diags)) b.period_ns = *ns;
+  }
+  if (const YNode* o = body.find("offset")) {
+    b.offset_loc = o->loc;
+    if (auto ns = duration_value(*o, "offset", diags)) b.offset_ns = *ns;
+  }
+  if (const YNode* p = body.find("params")) {
+    if (!p->is_map() && !p->is_null()) diags.error(p->loc, "block '" + b.name + "': 'params' expects a map of NAME: VALUE");
+    else b.params = *p;
+  }
+  if (const YNode* i = body.find("inputs")) {
+    if (!i->is_map() && !i->is_null())
+      diags.error(i->loc, "block '" + b.name + "': 'inputs' expects a map of PORT: BLOCK.PORT");
+    else b.inputs = *i;
+  }
+  g.blocks.push_back(std::move(b));
+}
+
+void read_log(const YNode& n, GraphSpec& g, Diagnostics& diags) {
+  g.log.loc = n.loc;
+  if (!n.is_map()) {
+    diags.error(n.loc, "'log' expects a map with signals, period, file");
+    return;
+  }
+  check_keys(n, {"signals", "period", "file"}, "'log'", diags);
+  if (const YNode* s = n.find("signals")) {
+    if (s->is_scalar() && s->scalar == "all") g.log.all = true;
+    else if (s->is_seq()) {
+      for (const auto& e : s->seq) {
+        if (e.is_scalar()) g.log.signals.emplace_back(e.scalar, e.loc);
+        else diags.error(e.loc, "log signals are BLOCK.PORT names");
+      }
+    } else {
+      diags.error(s->loc, "'signals' expects 'all' or a list of BLOCK.PORT names");
+    }
+  }
+  if (const YNode* p = n.find("period")) {
+    g.log.period_loc = p->loc;
+    if (auto ns = duration_value(*p, "log period", diags)) g.log.period_ns = *ns;
+  }
+  if (const YNode* f = n.find("file")) {
+    if (f->is_scalar()) {
+      fs::path p(f->scalar);
+      g.log.file = p.is_relative() && !g.dir.empty() ? (fs::path(g.dir) / p).string() : p.string();
+    } else {
+      diags.error(f->loc, "'file' expects a file name");
+    }
+  }
+}
+
+GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostics& diags) {
+  for (const auto& s : opts.sets) apply_set(root, s, diags);
+  if (!root.is_map()) {
+    if (diags.empty()) diags.error(root.loc, "a graph file is a map with tick, blocks, log; found " + std::string(root.type_name()));
+    g.root = std::move(root);
+    return g;
+  }
+  check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include"}, "the graph", diags);
+  if (const YNode* t = root.find("tick")) {
+    g.tick_loc = t->loc;
+    if (auto ns = duration_value(*t, "tick", diags)) {
+      if (*ns <= 0) diags.error(t->loc, "'tick' must be positive, e.g. 1ms");
+      else g.tick_ns = *ns;
+    }
+  } else {
+    g.tick_loc = root.loc;
+  }
+  if (const YNode* d = root.find("duration")) {
+    g.duration_loc = d->loc;
+    if (auto ns = duration_value(*d, "duration", diags)) {
+      if (*ns < 0) diags.error(d->loc, "'duration' must not be negative");
+      else g.duration_ns = *ns;
+    }
+  }
+  if (const YNode* s = root.find("seed")) {
+    std::uint64_t v = 0;
+    const auto& t = s->scalar;
+    auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (!s->is_scalar() || ec != std::errc() || p != t.data() + t.size())
+      diags.error(s->loc, "'seed' expects a non-negative integer");
+    else
+      g.seed = v;
+  }
+  if (const YNode* pp = root.find("plugin_paths")) {
+    if (!pp->is_seq()) diags.error(pp->loc, "'plugin_paths' expects a list of folders");
+    else
+      for (const auto& e : pp->seq) {
+        fs::path p(e.scalar);
+        g.plugin_paths.push_back(p.is_relative() && !g.dir.empty() ? (fs::path(g.dir) / p).string() : p.string());
+      }
+  }
+  for (const auto& p : opts.plugin_paths) g.plugin_paths.push_back(p);
+  if (const YNode* b = root.find("blocks")) {
+    if (!b->is_map()) diags.error(b->loc, "'blocks' expects a map of NAME: {type, params, inputs}");
+    else
+      for (const auto& [k, v] : b->map) read_block(k, v, g, diags);
+  } else {
+    diags.error(root.loc, "the graph has no 'blocks' section");
+  }
+  if (const YNode* l = root.find("log")) read_log(*l, g, diags);
+  g.root = std::move(root);
+  return g;
+}
+
+}  // namespace
+
+GraphSpec read_graph_file(const std::string& path, const LoadOptions& opts, Diagnostics& diags) {
+  GraphSpec g;
+  g.file = path;
+  g.dir = fs::path(path).parent_path().string();
+  std::vector<std::string> stack;
+  YNode root = load_with_includes(path, diags, Location{path, 0, 0}, stack);
+  if (root.is_null() && !diags.empty()) return g;
+  return interpret(std::move(root), std::move(g), opts, diags);
+}
+
+GraphSpec read_graph_text(const std::string& text, const std::string& name, const LoadOptions& opts,
+                          Diagnostics& diags) {
+  GraphSpec g;
+  g.file = name;
+  YNode root = parse_yaml(text, name, diags);
+  if (root.is_map() && root.find("include") != nullptr)
+    diags.error(root.find("include")->loc, "'include' is only supported in graph files");
+  if (root.is_null() && !diags.empty()) return g;
+  return interpret(std::move(root), std::move(g), opts, diags);
+}
+
+}  // namespace pneuma

@@ -1,0 +1,6 @@
+add_executable(pneuma main.cpp commands.cpp)
+target_link_libraries(pneuma PRIVATE pneuma_core Boost::program_options)
+get_property(plugins GLOBAL PROPERTY PNEUMA_PLUGINS)
+if(plugins)
+  add_dependencies(pneuma ${plugins})
+endif()

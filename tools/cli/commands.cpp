@@ -1,0 +1,220 @@
+#include "commands.hpp"
+
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <optional>
+
+#include "pneuma/core/describe.hpp"
+#include "pneuma/core/graph.hpp"
+#include "pneuma/core/runner.hpp"
+#include "pneuma/core/units.hpp"
+
+namespace po = boost::program_options;
+
+namespace pneuma::cli {
+
+namespace {
+
+struct Parsed {
+  po::variables_map vm;
+  bool help = false;
+};
+
+// Parses `args`; returns nullopt after printing a usage error (exit 2).
+std::optional<Parsed> parse(const Args& args, po::options_description& opts, const char* positional,
+                            const char* usage) {
+  Parsed p;
+  opts.add_options()("help,h", "show this help");
+  po::positional_options_description pos;
+  if (positional) pos.add(positional, 1);
+  try {
+    po::store(po::command_line_parser(args).options(opts).positional(pos).run(), p.vm);
+    po::notify(p.vm);
+  } catch (const po::error& e) {
+    std::cerr << "pneuma: " << e.what() << "\n" << usage << "\n" << opts;
+    return std::nullopt;
+  }
+  if (p.vm.count("help")) {
+    std::cout << usage << "\n" << opts;
+    p.help = true;
+  }
+  return p;
+}
+
+LoadOptions load_options(const po::variables_map& vm) {
+  LoadOptions lo;
+  if (vm.count("set")) lo.sets = vm["set"].as<std::vector<std::string>>();
+  if (vm.count("plugin-path")) lo.plugin_paths = vm["plugin-path"].as<std::vector<std::string>>();
+  return lo;
+}
+
+void add_graph_options(po::options_description& o) {
+  o.add_options()("graph", po::value<std::string>(), "graph file (YAML)")(
+      "set", po::value<std::vector<std::string>>()->composing(), "override: BLOCK.PARAM=VALUE or KEY=VALUE (repeatable)")(
+      "plugin-path", po::value<std::vector<std::string>>()->composing(), "extra folder to look for plugins in");
+}
+
+// Loads the graph or prints every diagnostic; nullptr means exit 1.
+std::unique_ptr<Graph> load(const po::variables_map& vm) {
+  try {
+    return Graph::from_file(vm["graph"].as<std::string>(), load_options(vm));
+  } catch (const GraphError& e) {
+    e.diagnostics().print(std::cerr);
+    std::cerr << e.diagnostics().size() << " error" << (e.diagnostics().size() == 1 ? "" : "s") << "\n";
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+int cmd_run(const Args& args) {
+  const char* usage = "usage: pneuma run GRAPH [--duration S] [--set K=V]... [--log FILE]";
+  po::options_description o("options");
+  add_graph_options(o);
+  o.add_options()("duration,d", po::value<std::string>(), "simulated time to run, e.g. 20s (overrides the graph)")(
+      "log,l", po::value<std::string>(), "CSV log file (overrides log.file)")("quiet,q", "no progress bar or summary");
+  auto p = parse(args, o, "graph", usage);
+  if (!p) return 2;
+  if (p->help) return 0;
+  if (!p->vm.count("graph")) {
+    std::cerr << "pneuma run: missing GRAPH\n" << usage << "\n";
+    return 2;
+  }
+  auto g = load(p->vm);
+  if (!g) return 1;
+  std::optional<std::int64_t> dur = g->spec().duration_ns;
+  if (p->vm.count("duration")) {
+    std::string why;
+    dur = parse_duration_ns(p->vm["duration"].as<std::string>(), why);
+    if (!dur || *dur < 0) {
+      std::cerr << "pneuma run: --duration: " << (why.empty() ? "must not be negative" : why) << "\n";
+      return 2;
+    }
+  }
+  if (!dur) {
+    std::cerr << g->spec().file << ":" << g->spec().tick_loc.line
+              << ":1: error: no duration: add 'duration: 10s' to the graph or pass --duration\n";
+    return 1;
+  }
+  Diagnostics d;
+  RunOptions ro;
+  ro.ticks = *dur / g->tick_ns();
+  ro.columns = log_columns(*g, d);
+  if (!d.empty()) {
+    d.print(std::cerr);
+    return 1;
+  }
+  const auto& ls = g->spec().log;
+  ro.log_period_ticks = ls.period_ns ? ls.period_ns / g->tick_ns() : 1;
+  if (ls.period_ns && (ls.period_ns % g->tick_ns() != 0)) {
+    std::cerr << ls.period_loc.file << ":" << ls.period_loc.line << ":" << ls.period_loc.col
+              << ": error: log period is not a whole multiple of the tick\n";
+    return 1;
+  }
+  std::string file = p->vm.count("log") ? p->vm["log"].as<std::string>() : ls.file;
+  std::unique_ptr<CsvSink> sink;
+  if (!file.empty()) {
+    sink = std::make_unique<CsvSink>(file);
+    ro.sink = sink.get();
+  }
+  const bool quiet = p->vm.count("quiet") > 0;
+  ro.progress = !quiet && isatty(STDERR_FILENO);
+  install_stop_handlers();
+  RunResult r = run_graph(*g, ro);
+  if (!quiet || r.faulted || r.interrupted) {
+    const double sim = static_cast<double>(r.ticks) * g->tick_s();
+    std::fprintf(stderr, "ran %lld ticks (%.3f s simulated) in %.3f s wall (%.0fx real time)", static_cast<long long>(r.ticks),
+                 sim, r.wall_s, r.wall_s > 0 ? sim / r.wall_s : 0.0);
+    if (sink) std::fprintf(stderr, "; log %s: %llu rows, %llu dropped", file.c_str(),
+                           static_cast<unsigned long long>(r.rows), static_cast<unsigned long long>(r.dropped));
+    std::fprintf(stderr, "\n");
+  }
+  if (r.faulted || r.interrupted) {
+    std::cerr << "pneuma run: " << r.reason << "; the graph went to its safe state\n";
+    return 1;
+  }
+  if (r.dropped) {
+    std::cerr << "pneuma run: error: " << r.dropped << " log rows could not be written\n";
+    return 1;
+  }
+  return 0;
+}
+
+int cmd_check(const Args& args) {
+  const char* usage = "usage: pneuma check GRAPH [--set K=V]...";
+  po::options_description o("options");
+  add_graph_options(o);
+  auto p = parse(args, o, "graph", usage);
+  if (!p) return 2;
+  if (p->help) return 0;
+  if (!p->vm.count("graph")) {
+    std::cerr << "pneuma check: missing GRAPH\n" << usage << "\n";
+    return 2;
+  }
+  auto g = load(p->vm);
+  if (!g) return 1;
+  Diagnostics d;
+  log_columns(*g, d);
+  if (!d.empty()) {
+    d.print(std::cerr);
+    return 1;
+  }
+  std::cout << g->spec().file << ": ok: " << g->blocks().size() << " blocks, tick " << format_duration(g->tick_ns())
+            << ", schedule:";
+  for (int b : g->schedule()) std::cout << " " << g->blocks()[b].name;
+  std::cout << "\n";
+  return 0;
+}
+
+int cmd_blocks(const Args& args) {
+  const char* usage = "usage: pneuma blocks [TYPE] [--plugin-path DIR]...";
+  po::options_description o("options");
+  o.add_options()("type", po::value<std::string>(), "LIBRARY.TYPE to describe (default: all)")(
+      "plugin-path", po::value<std::vector<std::string>>()->composing(), "extra folder to look for plugins in");
+  auto p = parse(args, o, "type", usage);
+  if (!p) return 2;
+  if (p->help) return 0;
+  std::vector<std::string> paths;
+  if (p->vm.count("plugin-path")) paths = p->vm["plugin-path"].as<std::vector<std::string>>();
+  PluginLoader loader(paths);
+  std::vector<std::string> errors;
+  auto libs = loader.load_all(&errors);
+  for (const auto& e : errors) std::cerr << "pneuma blocks: warning: " << e << "\n";
+  const std::string want = p->vm.count("type") ? p->vm["type"].as<std::string>() : "";
+  bool found = false;
+  for (PluginLibrary* lib : libs)
+    for (const auto& t : lib->types()) {
+      const std::string full = lib->name() + "." + t.name;
+      if (!want.empty() && want != full && want != lib->name()) continue;
+      found = true;
+      print_description(std::cout, describe_type(*lib, t));
+      std::cout << "\n";
+    }
+  if (!found) {
+    if (want.empty()) std::cerr << "pneuma blocks: error: no plugins found in the search path\n";
+    else std::cerr << "pneuma blocks: error: unknown block type '" << want << "'\n";
+    return 1;
+  }
+  return 0;
+}
+
+int cmd_graph(const Args& args) {
+  const char* usage = "usage: pneuma graph GRAPH [--set K=V]... > graph.dot";
+  po::options_description o("options");
+  add_graph_options(o);
+  auto p = parse(args, o, "graph", usage);
+  if (!p) return 2;
+  if (p->help) return 0;
+  if (!p->vm.count("graph")) {
+    std::cerr << "pneuma graph: missing GRAPH\n" << usage << "\n";
+    return 2;
+  }
+  auto g = load(p->vm);
+  if (!g) return 1;
+  print_dot(std::cout, *g);
+  return 0;
+}
+
+}  // namespace pneuma::cli

@@ -1,0 +1,17 @@
+// The pneuma command line: one function per command; each returns the exit code
+// (0 ok, 1 error, 2 usage).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pneuma::cli {
+
+using Args = std::vector<std::string>;
+
+int cmd_run(const Args& args);
+int cmd_check(const Args& args);
+int cmd_blocks(const Args& args);
+int cmd_graph(const Args& args);
+
+}  // namespace pneuma::cli
