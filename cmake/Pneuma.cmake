@@ -3,16 +3,20 @@
 # library can really be unloaded and a rebuilt copy reloaded (DESIGN.md §3). Block types
 # of this library are named NAME.TYPE in graphs.
 function(pneuma_add_plugin name)
-  cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(P "" "OUTPUT_DIR" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  if(NOT P_OUTPUT_DIR)
+    set(P_OUTPUT_DIR ${PNEUMA_PLUGIN_DIR})
+  endif()
   add_library(pneuma_${name} MODULE ${P_SOURCES})
   target_link_libraries(pneuma_${name} PRIVATE pneuma_api ${P_LIBS})
   target_compile_options(pneuma_${name} PRIVATE -fno-gnu-unique)
+  target_compile_definitions(pneuma_${name} PRIVATE ${P_DEFINITIONS})
   target_link_options(pneuma_${name} PRIVATE -Wl,--no-undefined -Wl,-z,now)
   set_target_properties(pneuma_${name} PROPERTIES
     PREFIX ""
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON
-    LIBRARY_OUTPUT_DIRECTORY ${PNEUMA_PLUGIN_DIR})
+    LIBRARY_OUTPUT_DIRECTORY ${P_OUTPUT_DIR})
   set_property(GLOBAL APPEND PROPERTY PNEUMA_PLUGINS pneuma_${name})
 endfunction()
 

@@ -40,7 +40,8 @@ std::optional<SourceRef> parse_source(const std::string& s) {
     r.elem = e;
     rest = rest.substr(0, br);
   }
-  if (rest.empty() || !std::all_of(r.block.begin(), r.block.end(), [](char c) { return std::isalnum((unsigned char)c) || c == '_'; }))
+  if (rest.empty() || !(std::isalpha(static_cast<unsigned char>(r.block[0])) || r.block[0] == '_') ||
+      !std::all_of(r.block.begin(), r.block.end(), [](char c) { return std::isalnum((unsigned char)c) || c == '_'; }))
     return std::nullopt;
   r.port = rest;
   return r;

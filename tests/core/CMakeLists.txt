@@ -1,1 +1,14 @@
-pneuma_add_test(test_core SOURCES test_units.cpp LIBS pneuma_testing LABELS core)
+set(TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/test_plugins)
+pneuma_add_plugin(test SOURCES plugins/test_blocks.cpp OUTPUT_DIR ${TEST_PLUGIN_DIR})
+pneuma_add_plugin(badabi SOURCES plugins/test_blocks.cpp OUTPUT_DIR ${TEST_PLUGIN_DIR}
+  DEFINITIONS PNEUMA_ABI_VERSION=999u TEST_LIB_NAME="badabi")
+add_library(pneuma_notaplugin MODULE plugins/not_a_plugin.cpp)
+set_target_properties(pneuma_notaplugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR})
+
+pneuma_add_test(test_core
+  SOURCES test_units.cpp test_yaml.cpp test_bad_input.cpp test_schedule.cpp test_run.cpp test_plugins.cpp
+          test_alloc.cpp test_spsc.cpp test_basic_blocks.cpp
+  LIBS pneuma_testing
+  LABELS core)
+target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
+add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin)

@@ -79,7 +79,7 @@ class Graph {
   void activate();
   /// One tick; may throw what a block throws (the runner turns it into a fault).
   void tick() {
-    const Tick tk{n_, static_cast<double>(n_ * tick_ns_) * 1e-9};
+    const Tick tk{n_, static_cast<double>(n_ * tick_ns_) / 1e9};  // one rounding: exact where representable
     for (Exec& e : exec_) {
       current_ = &e;
       if (--e.countdown == 0) {

@@ -1,0 +1,8 @@
+# expect: 6:19: block 'smooth' (basic.lowpass): parameter 'tau': value -5ms is out of range [1e-09, inf] s
+tick: 1ms
+blocks:
+  src: {type: basic.sine}
+  smooth:
+    params: {tau: -5ms}
+    type: basic.lowpass
+    inputs: {u: src.y}
