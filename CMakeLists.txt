@@ -25,7 +25,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-restrict)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED COMPONENTS filesystem program_options)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # Boost.DLL is header-only with BOOST_DLL_USE_STD_FS
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
