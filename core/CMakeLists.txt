@@ -16,6 +16,7 @@ add_library(pneuma_core STATIC
   src/plugin_loader.cpp
   src/logger.cpp
   src/runner.cpp
+  src/realtime.cpp
   src/describe.cpp
 )
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <ctime>
 
 namespace pneuma {
 
@@ -47,6 +49,64 @@ void Graph::deactivate() {
 void Graph::enter_safe_state(const char* reason) noexcept {
   for (int b : schedule_)
     if (blocks_[b].drives_actuators) blocks_[b].block->on_fault(reason);
+}
+
+namespace {
+std::int64_t mono_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+}  // namespace
+
+void Graph::tick_timed(std::int64_t* ns) {
+  const Tick tk{n_, static_cast<double>(n_ * tick_ns_) / 1e9};
+  for (std::size_t k = 0; k < exec_.size(); ++k) {
+    Exec& e = exec_[k];
+    current_ = &e;
+    if (--e.countdown == 0) {
+      e.countdown = e.period;
+      e.due = true;
+      const std::int64_t t0 = mono_ns();
+      e.block->step(tk);
+      ns[k] = mono_ns() - t0;
+    } else {
+      e.due = false;
+      ns[k] = 0;
+    }
+  }
+  for (const std::size_t i : update_idx_) {
+    current_ = &exec_[i];
+    if (!exec_[i].due) continue;
+    const std::int64_t t0 = mono_ns();
+    exec_[i].block->update(tk);
+    ns[i] += mono_ns() - t0;
+  }
+  ++n_;
+}
+
+const PortInfo* Graph::first_nonfinite(std::size_t* elem) const {
+  std::size_t bad = real_outputs_;
+  for (std::size_t i = 0; i < real_outputs_; ++i)
+    if (!std::isfinite(reals_[i])) {
+      bad = i;
+      break;
+    }
+  if (bad == real_outputs_) return nullptr;
+  for (const auto& b : blocks_)
+    for (const auto& o : b.outputs)
+      if (o.type.kind == Kind::real && bad >= o.slot && bad < o.slot + o.type.size) {
+        if (elem) *elem = bad - o.slot;
+        return &o;
+      }
+  return nullptr;
+}
+
+const BlockInstance* Graph::owner_of(const PortInfo* p) const {
+  for (const auto& b : blocks_)
+    for (const auto& o : b.outputs)
+      if (&o == p) return &b;
+  return nullptr;
 }
 
 const BlockInstance* Graph::block_of(const void* block) const {

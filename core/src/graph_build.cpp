@@ -152,6 +152,7 @@ class GraphBuilder {
         attach_output(o);
       }
     }
+    g_.real_outputs_ = used[0];
     next_const_[0] = used[0];
     next_const_[1] = used[1];
     next_const_[2] = used[2];

@@ -187,6 +187,36 @@ void read_log(const YNode& n, GraphSpec& g, Diagnostics& diags) {
   }
 }
 
+void read_realtime(const YNode& n, GraphSpec& g, Diagnostics& diags) {
+  g.realtime.loc = n.loc;
+  if (!n.is_map()) {
+    diags.error(n.loc, "'realtime' expects a map with overrun, max_late, priority, cpu");
+    return;
+  }
+  check_keys(n, {"overrun", "max_late", "priority", "cpu"}, "'realtime'", diags);
+  if (const YNode* o = n.find("overrun")) {
+    if (o->scalar == "skip") g.realtime.overrun = Overrun::skip;
+    else if (o->scalar == "catch_up") g.realtime.overrun = Overrun::catch_up;
+    else if (o->scalar == "stop") g.realtime.overrun = Overrun::stop;
+    else diags.error(o->loc, "'overrun' expects skip, catch_up or stop; got '" + o->scalar + "'");
+  }
+  if (const YNode* m = n.find("max_late"))
+    if (auto ns = duration_value(*m, "max_late", diags)) g.realtime.max_late_ns = *ns;
+  auto int_key = [&](const char* key, int lo, int hi, int& out) {
+    const YNode* v = n.find(key);
+    if (v == nullptr) return;
+    int x = 0;
+    auto [p, ec] = std::from_chars(v->scalar.data(), v->scalar.data() + v->scalar.size(), x);
+    if (!v->is_scalar() || ec != std::errc() || p != v->scalar.data() + v->scalar.size() || x < lo || x > hi)
+      diags.error(v->loc, "'" + std::string(key) + "' expects an integer in [" + std::to_string(lo) + ", " +
+                              std::to_string(hi) + "]");
+    else
+      out = x;
+  };
+  int_key("priority", 1, 99, g.realtime.priority);
+  int_key("cpu", -1, 1023, g.realtime.cpu);
+}
+
 GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostics& diags) {
   for (const auto& s : opts.sets) apply_set(root, s, diags);
   if (!root.is_map()) {
@@ -194,7 +224,13 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
     g.root = std::move(root);
     return g;
   }
-  check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include"}, "the graph", diags);
+  check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include", "on_nan", "realtime"},
+             "the graph", diags);
+  if (const YNode* n = root.find("on_nan")) {
+    if (n->is_scalar() && (n->scalar == "fault" || n->scalar == "ignore")) g.nan_is_fault = n->scalar == "fault";
+    else diags.error(n->loc, "'on_nan' expects fault or ignore");
+  }
+  if (const YNode* r = root.find("realtime")) read_realtime(*r, g, diags);
   if (const YNode* t = root.find("tick")) {
     g.tick_loc = t->loc;
     if (auto ns = duration_value(*t, "tick", diags)) {

@@ -6,23 +6,16 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
 
 #include "pneuma/core/units.hpp"
+#include "runner_detail.hpp"
 
 namespace pneuma {
 
 namespace {
 std::atomic<int> g_stop{0};
 extern "C" void on_stop_signal(int sig) { g_stop.store(sig); }
-
-void progress_bar(double frac, double t_s, double total_s, double speed) {
-  const int width = 30;
-  const int fill = static_cast<int>(frac * width + 0.5);
-  std::fprintf(stderr, "\r%3d%% [", static_cast<int>(frac * 100 + 0.5));
-  for (int i = 0; i < width; ++i) std::fputc(i < fill ? '#' : ' ', stderr);
-  std::fprintf(stderr, "] t = %.3f / %.3f s  %.0fx real time ", t_s, total_s, speed);
-  std::fflush(stderr);
-}
 }  // namespace
 
 void install_stop_handlers() {
@@ -50,57 +43,116 @@ std::vector<SignalRef> log_columns(const Graph& g, Diagnostics& diags) {
   return cols;
 }
 
+void write_events(const std::string& path, const Graph& g, const std::vector<Event>& events) {
+  std::ofstream out(path, std::ios::binary);
+  out << "t,tick,event,block,detail\n";
+  for (const auto& e : events) {
+    std::string d = e.detail;
+    for (auto& c : d)
+      if (c == '"') c = '\'';
+    out << format_seconds(e.tick * g.tick_ns()) << ',' << e.tick << ',' << e.kind << ',' << e.block << ",\"" << d
+        << "\"\n";
+  }
+}
+
+namespace detail {
+
+void progress_bar(double frac, double t_s, double total_s, double speed) {
+  const int width = 30;
+  const int fill = static_cast<int>(frac * width + 0.5);
+  std::fprintf(stderr, "\r%3d%% [", static_cast<int>(frac * 100 + 0.5));
+  for (int i = 0; i < width; ++i) std::fputc(i < fill ? '#' : ' ', stderr);
+  std::fprintf(stderr, "] t = %.3f / %.3f s  %.0fx real time ", t_s, total_s, speed);
+  std::fflush(stderr);
+}
+
+bool TickRunner::run_one(std::int64_t n, std::int64_t* block_ns) {
+  try {
+    if (block_ns) g_.tick_timed(block_ns);
+    else g_.tick();
+  } catch (const std::exception& e) {
+    const BlockInstance* b = g_.block_of(g_.current_block());
+    fail(n, "exception", b ? b->name : "?", "block '" + (b ? b->name : std::string("?")) + "' threw: " + e.what());
+  } catch (...) {
+    const BlockInstance* b = g_.block_of(g_.current_block());
+    fail(n, "exception", b ? b->name : "?",
+         "block '" + (b ? b->name : std::string("?")) + "' threw a non-standard exception");
+  }
+  if (!r_.faulted && g_.fault().reason != nullptr) {
+    const BlockInstance* b = g_.block_of(g_.fault().block);
+    fail(n, "fault", b ? b->name : "?",
+         "block '" + (b ? b->name : std::string("?")) + "' (" + (b ? b->type : std::string("?")) +
+             ") raised a fault: " + g_.fault().reason);
+  }
+  if (!r_.faulted && nan_check_) {
+    std::size_t elem = 0;
+    if (const PortInfo* p = g_.first_nonfinite(&elem)) {
+      const BlockInstance* b = g_.owner_of(p);
+      std::string port = (b ? b->name : std::string("?")) + "." + p->name;
+      if (p->type.size > 1) port += "[" + std::to_string(elem) + "]";
+      fail(n, "fault", b ? b->name : "?", "NaN or infinity on " + port);
+    }
+  }
+  if (logger_) logger_->sample(n);
+  r_.ticks = n + 1;
+  if (r_.faulted) {
+    g_.enter_safe_state(r_.reason.c_str());
+    if (logger_) logger_->sample(n + 1);  // the safe state, one tick later
+    return false;
+  }
+  if (stop_requested()) {
+    r_.interrupted = true;
+    r_.reason = "stopped by signal at t = " + format_seconds(n * g_.tick_ns()) + " s";
+    r_.events.push_back({n, "stop", "", r_.reason});
+    g_.enter_safe_state("stopped by signal");
+    return false;
+  }
+  return true;
+}
+
+void TickRunner::fail(std::int64_t n, const char* kind, const std::string& block, const std::string& why) {
+  if (r_.faulted) return;
+  r_.faulted = true;
+  r_.reason = "fault at t = " + format_seconds(n * g_.tick_ns()) + " s: " + why;
+  r_.events.push_back({n, kind, block, why});
+}
+
+}  // namespace detail
+
 RunResult run_graph(Graph& g, const RunOptions& o) {
   using clock = std::chrono::steady_clock;
   RunResult r;
   std::unique_ptr<Logger> logger;
   if (o.sink) {
-    logger = std::make_unique<Logger>(o.columns, g.tick_ns(), o.log_period_ticks, *o.sink, FullPolicy::wait);
+    logger = std::make_unique<Logger>(o.columns, g.tick_ns(), o.log_period_ticks, *o.sink,
+                                      o.pacing == Pacing::none ? FullPolicy::wait : FullPolicy::drop,
+                                      o.pacing == Pacing::none ? 8192 : 1 << 16);
     logger->start();
   }
   const auto t0 = clock::now();
-  bool drew = false;
   g.activate();
-  const double total_s = static_cast<double>(o.ticks) * g.tick_s();
-  for (std::int64_t n = 0; n < o.ticks; ++n) {
-    try {
-      g.tick();
-    } catch (const std::exception& e) {
-      const BlockInstance* b = g.block_of(g.current_block());
-      r.reason = "block '" + (b ? b->name : std::string("?")) + "' threw: " + e.what();
-      r.faulted = true;
-    } catch (...) {
-      const BlockInstance* b = g.block_of(g.current_block());
-      r.reason = "block '" + (b ? b->name : std::string("?")) + "' threw a non-standard exception";
-      r.faulted = true;
-    }
-    if (!r.faulted && g.fault().reason != nullptr) {
-      const BlockInstance* b = g.block_of(g.fault().block);
-      r.reason = "block '" + (b ? b->name : std::string("?")) + "' (" + (b ? b->type : std::string("?")) +
-                 ") raised a fault: " + g.fault().reason;
-      r.faulted = true;
-    }
-    if (logger) logger->sample(n);
-    r.ticks = n + 1;
-    if (r.faulted) {
-      r.reason = "fault at t = " + format_seconds(n * g.tick_ns()) + " s: " + r.reason;
-      g.enter_safe_state(r.reason.c_str());
-      if (logger) logger->sample(n + 1);  // the safe state, one tick later
-      break;
-    }
-    if (stop_requested()) {
-      r.interrupted = true;
-      r.reason = "stopped by signal at t = " + format_seconds(n * g.tick_ns()) + " s";
-      g.enter_safe_state("stopped by signal");
-      break;
-    }
-    if (o.progress && (n & 1023) == 1023) {
-      const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-      if (wall > 1.0) {
-        const double t = static_cast<double>(n + 1) * g.tick_s();
-        progress_bar(t / total_s, t, total_s, t / wall);
-        drew = true;
+  detail::TickRunner tr(g, r, logger.get(), g.spec().nan_is_fault);
+  if (o.pacing != Pacing::none) {
+    detail::run_paced(g, o, tr, r);
+  } else {
+    bool drew = false;
+    const double total_s = static_cast<double>(o.ticks) * g.tick_s();
+    for (std::int64_t n = 0; n < o.ticks; ++n) {
+      if (!tr.run_one(n)) break;
+      if (o.progress && (n & 1023) == 1023) {
+        const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+        if (wall > 1.0) {
+          const double t = static_cast<double>(n + 1) * g.tick_s();
+          detail::progress_bar(t / total_s, t, total_s, t / wall);
+          drew = true;
+        }
       }
+    }
+    if (drew) {
+      const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+      const double t = static_cast<double>(r.ticks) * g.tick_s();
+      detail::progress_bar(total_s > 0 ? t / total_s : 1.0, t, total_s, wall > 0 ? t / wall : 0.0);
+      std::fputc('\n', stderr);
     }
   }
   g.deactivate();
@@ -110,11 +162,6 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
     r.dropped = logger->dropped();
   }
   r.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
-  if (drew) {
-    const double t = static_cast<double>(r.ticks) * g.tick_s();
-    progress_bar(total_s > 0 ? t / total_s : 1.0, t, total_s, r.wall_s > 0 ? t / r.wall_s : 0.0);
-    std::fputc('\n', stderr);
-  }
   return r;
 }
 

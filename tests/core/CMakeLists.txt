@@ -7,8 +7,13 @@ set_target_properties(pneuma_notaplugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRE
 
 pneuma_add_test(test_core
   SOURCES test_units.cpp test_yaml.cpp test_bad_input.cpp test_schedule.cpp test_run.cpp test_plugins.cpp
-          test_alloc.cpp test_spsc.cpp test_basic_blocks.cpp test_cli.cpp
+          test_alloc.cpp test_spsc.cpp test_basic_blocks.cpp test_cli.cpp test_signals.cpp
   LIBS pneuma_testing
   LABELS core)
 target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
 add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin pneuma)
+
+pneuma_add_test(test_realtime SOURCES test_realtime.cpp LIBS pneuma_testing LABELS rt)
+target_compile_definitions(test_realtime PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
+add_dependencies(test_realtime pneuma_test pneuma)
+set_tests_properties(${test_realtime_TESTS} PROPERTIES RUN_SERIAL ON)

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <boost/program_options.hpp>
+#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -70,11 +71,18 @@ std::unique_ptr<Graph> load(const po::variables_map& vm) {
 }  // namespace
 
 int cmd_run(const Args& args) {
-  const char* usage = "usage: pneuma run GRAPH [--duration S] [--set K=V]... [--log FILE]";
+  const char* usage = "usage: pneuma run GRAPH [--duration S] [--set K=V]... [--log FILE] [--realtime | --pace] [--stats FILE]";
   po::options_description o("options");
   add_graph_options(o);
   o.add_options()("duration,d", po::value<std::string>(), "simulated time to run, e.g. 20s (overrides the graph)")(
-      "log,l", po::value<std::string>(), "CSV log file (overrides log.file)")("quiet,q", "no progress bar or summary");
+      "log,l", po::value<std::string>(), "CSV log file (overrides log.file)")(
+      "events", po::value<std::string>(), "events CSV (faults, stops); default: LOG with .events.csv")(
+      "realtime", "run against the wall clock on a real-time thread (SCHED_FIFO, mlockall, affinity when permitted)")(
+      "pace", "run the simulation paced to the wall clock (no real-time privileges asked)")(
+      "priority", po::value<int>(), "SCHED_FIFO priority with --realtime (1-99; default: the graph's, 80)")(
+      "cpu", po::value<int>(), "pin the real-time thread to this CPU")(
+      "stats", po::value<std::string>(), "write timing statistics (JSON) to this file")(
+      "quiet,q", "no progress bar or summary");
   auto p = parse(args, o, "graph", usage);
   if (!p) return 2;
   if (p->help) return 0;
@@ -120,9 +128,34 @@ int cmd_run(const Args& args) {
     ro.sink = sink.get();
   }
   const bool quiet = p->vm.count("quiet") > 0;
-  ro.progress = !quiet && isatty(STDERR_FILENO);
+  if (p->vm.count("realtime") && p->vm.count("pace")) {
+    std::cerr << "pneuma run: --realtime and --pace exclude each other\n";
+    return 2;
+  }
+  if (p->vm.count("realtime")) ro.pacing = Pacing::realtime;
+  if (p->vm.count("pace")) ro.pacing = Pacing::pace;
+  if (p->vm.count("priority")) {
+    ro.priority = p->vm["priority"].as<int>();
+    if (ro.priority < 1 || ro.priority > 99) {
+      std::cerr << "pneuma run: --priority must be in [1, 99]\n";
+      return 2;
+    }
+  }
+  if (p->vm.count("cpu")) ro.cpu = p->vm["cpu"].as<int>();
+  ro.progress = !quiet && isatty(STDERR_FILENO) && ro.pacing == Pacing::none;
   install_stop_handlers();
   RunResult r = run_graph(*g, ro);
+  std::string events = p->vm.count("events") ? p->vm["events"].as<std::string>() : "";
+  if (events.empty() && !file.empty() && !r.events.empty())
+    events = (file.size() > 4 && file.ends_with(".csv") ? file.substr(0, file.size() - 4) : file) + ".events.csv";
+  if (!events.empty()) write_events(events, *g, r.events);
+  if (ro.pacing != Pacing::none) {
+    if (!quiet) std::cerr << r.timing.report();
+    if (p->vm.count("stats")) {
+      std::ofstream js(p->vm["stats"].as<std::string>());
+      js << r.timing.json() << "\n";
+    }
+  }
   if (!quiet || r.faulted || r.interrupted) {
     const double sim = static_cast<double>(r.ticks) * g->tick_s();
     std::fprintf(stderr, "ran %lld ticks (%.3f s simulated) in %.3f s wall (%.0fx real time)", static_cast<long long>(r.ticks),
@@ -132,7 +165,8 @@ int cmd_run(const Args& args) {
     std::fprintf(stderr, "\n");
   }
   if (r.faulted || r.interrupted) {
-    std::cerr << "pneuma run: " << r.reason << "; the graph went to its safe state\n";
+    std::cerr << "pneuma run: " << r.reason << "; the graph went to its safe state"
+              << (events.empty() ? "" : " (events: " + events + ")") << "\n";
     return 1;
   }
   if (r.dropped) {

@@ -1,4 +1,5 @@
 // Blocks that misbehave on purpose, for the framework's own tests.
+#include <ctime>
 #include <stdexcept>
 
 #include "pneuma/plugin.hpp"
@@ -77,6 +78,29 @@ class Valve final : public pneuma::Block {
   pneuma::Output<bool> open_;
 };
 
+/// Busy-waits `busy_us` at tick `at` (an overrun on purpose; not real-time safe).
+class Slow final : public pneuma::Block {
+ public:
+  void configure(pneuma::Config& c) override {
+    at_ = c.integer("at", {.def = 100});
+    busy_ns_ = c.integer("busy_us", {.def = 3000}) * 1000;
+    c.output("y", y_);
+  }
+  void step(const pneuma::Tick& tk) override {
+    if (tk.n == at_) {
+      timespec t0{}, t{};
+      clock_gettime(CLOCK_MONOTONIC, &t0);
+      do clock_gettime(CLOCK_MONOTONIC, &t);
+      while ((t.tv_sec - t0.tv_sec) * 1000000000LL + (t.tv_nsec - t0.tv_nsec) < busy_ns_);
+    }
+    y_ = static_cast<double>(tk.n);
+  }
+
+ private:
+  std::int64_t at_ = 100, busy_ns_ = 0;
+  pneuma::Output<double> y_;
+};
+
 }  // namespace
 
 extern "C" BOOST_SYMBOL_EXPORT int pneuma_test_live_count() { return g_live; }
@@ -87,4 +111,5 @@ PNEUMA_PLUGIN(TEST_LIB_NAME, "0.1.0") {
   registry.add<ThrowsInConfigure>("throws_in_configure", "throws in configure");
   registry.add<Misbehaves>("misbehaves", "throws or faults at a given tick");
   registry.add<Valve>("valve", "an actuator with a safe state");
+  registry.add<Slow>("slow", "busy-waits at one tick");
 }

@@ -96,6 +96,21 @@ class Graph {
     }
     ++n_;
   }
+  /// tick() with the execution time of each block (schedule order) in ns[k], 0 when not due.
+  void tick_timed(std::int64_t* ns);
+  /// Real-time skip: advance time by k ticks without running them; rate groups keep
+  /// their phase.
+  void skip_ticks(std::int64_t k) {
+    for (Exec& e : exec_) e.countdown = ((e.countdown - 1 - k) % e.period + e.period) % e.period + 1;
+    n_ += k;
+  }
+  /// The first output element that is NaN or infinite ("block.port[i]"), or nullptr.
+  /// Cheap enough to run every tick: one pass over the real outputs.
+  const PortInfo* first_nonfinite(std::size_t* elem = nullptr) const;
+  /// Block of a port returned by first_nonfinite().
+  const BlockInstance* owner_of(const PortInfo* p) const;
+  /// Was block k of the schedule due in the last tick.
+  bool due(std::size_t k) const { return exec_[k].due; }
   void deactivate();
   /// The graph's safe state: on_fault() on every actuator block, in schedule order.
   void enter_safe_state(const char* reason) noexcept;
@@ -132,6 +147,7 @@ class Graph {
   std::map<std::string, std::unique_ptr<PluginLibrary>> libs_;  // outlives the blocks
   GraphSpec spec_;
   std::unique_ptr<double[]> reals_;
+  std::size_t real_outputs_ = 0;  // reals_[0, real_outputs_) are outputs, then constants
   std::unique_ptr<std::int64_t[]> ints_;
   std::unique_ptr<bool[]> bools_;
   std::vector<BlockInstance> blocks_;

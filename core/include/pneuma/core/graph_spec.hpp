@@ -34,6 +34,17 @@ struct LogSpec {
   Location loc;
 };
 
+enum class Overrun { skip, catch_up, stop };
+
+/// The `realtime:` section: how a wall-clock run keeps time (used by --realtime/--pace).
+struct RealtimeSpec {
+  Overrun overrun = Overrun::skip;
+  std::int64_t max_late_ns = 0;  ///< a tick starting later than this is a fault; 0 = no bound
+  int priority = 80;             ///< SCHED_FIFO priority with --realtime
+  int cpu = -1;                  ///< CPU to pin the real-time thread to; -1 = any
+  Location loc;
+};
+
 struct GraphSpec {
   std::string file;  ///< path as given ("<string>" for text)
   std::string dir;   ///< folder that relative paths are resolved against
@@ -45,6 +56,8 @@ struct GraphSpec {
   std::vector<std::string> plugin_paths;
   std::vector<BlockSpec> blocks;
   LogSpec log;
+  bool nan_is_fault = true;  ///< `on_nan: fault | ignore`
+  RealtimeSpec realtime;
   YNode root;  ///< the merged document (for later sections such as swaps)
 };
 

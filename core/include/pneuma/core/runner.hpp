@@ -1,5 +1,8 @@
-// Runs a graph in simulated time (as fast as the CPU allows), logging, stopping cleanly
-// on SIGINT/SIGTERM and on faults through the graph's safe state.
+// Runs a graph: in simulated time (as fast as the CPU allows) or against the wall clock
+// (--pace, --realtime: a dedicated thread on CLOCK_MONOTONIC with absolute sleeps),
+// logging, stopping cleanly through the graph's safe state on SIGINT/SIGTERM, on a
+// block's fault or exception, on a NaN on a port and on a deadline missed beyond the
+// graph's bound.
 #pragma once
 
 #include <cstdint>
@@ -7,9 +10,12 @@
 #include <vector>
 
 #include "pneuma/core/graph.hpp"
+#include "pneuma/core/histogram.hpp"
 #include "pneuma/core/logger.hpp"
 
 namespace pneuma {
+
+enum class Pacing { none, pace, realtime };
 
 struct RunOptions {
   std::int64_t ticks = 0;
@@ -17,6 +23,34 @@ struct RunOptions {
   std::vector<SignalRef> columns;  ///< what to log
   std::int64_t log_period_ticks = 1;
   bool progress = false;  ///< progress bar on stderr after one second of wall time
+  Pacing pacing = Pacing::none;
+  int priority = 0;   ///< SCHED_FIFO priority with Pacing::realtime; 0 = the graph's
+  int cpu = -2;       ///< CPU to pin to; -2 = the graph's, -1 = any
+  bool time_blocks = true;  ///< per-block execution time histograms when paced
+};
+
+struct Event {
+  std::int64_t tick;
+  std::string kind, block, detail;
+};
+
+/// Timing of a wall-clock run.
+struct TimingStats {
+  std::string scheduler;  ///< "SCHED_FIFO 80, memory locked, CPU 1" or what fell back
+  std::vector<std::string> warnings;
+  Histogram wake;  ///< lateness of each wake-up against its deadline
+  Histogram tick;  ///< execution time of each tick (all blocks)
+  struct Group {
+    std::string name;  ///< "period 1 ms offset 0 ms"
+    std::vector<std::string> blocks;
+    Histogram exec;
+  };
+  std::vector<Group> groups;
+  std::vector<std::pair<std::string, Histogram>> blocks;  ///< schedule order
+  std::int64_t executed = 0, overruns = 0, skipped = 0;
+  std::vector<std::int64_t> overrun_ticks;  ///< the first 1000
+  std::string json() const;
+  std::string report() const;
 };
 
 struct RunResult {
@@ -26,6 +60,8 @@ struct RunResult {
   std::string reason;  ///< fault or stop reason, with block and time
   std::uint64_t rows = 0, dropped = 0;
   double wall_s = 0.0;
+  std::vector<Event> events;
+  TimingStats timing;  ///< filled by paced runs
 };
 
 /// SIGINT and SIGTERM request a clean stop (safe state, log flushed).
@@ -37,5 +73,8 @@ RunResult run_graph(Graph& g, const RunOptions& opts);
 
 /// Log columns from the graph's log section (or every output); errors go to diags.
 std::vector<SignalRef> log_columns(const Graph& g, Diagnostics& diags);
+
+/// Writes `t,tick,event,block,detail` rows.
+void write_events(const std::string& path, const Graph& g, const std::vector<Event>& events);
 
 }  // namespace pneuma

@@ -1,0 +1,30 @@
+// Shared by the simulated and the wall-clock loops: one tick with fault handling.
+#pragma once
+
+#include "pneuma/core/runner.hpp"
+
+namespace pneuma::detail {
+
+class TickRunner {
+ public:
+  TickRunner(Graph& g, RunResult& r, Logger* logger, bool nan_check)
+      : g_(g), r_(r), logger_(logger), nan_check_(nan_check) {}
+  /// Runs tick n; false when the run must stop (fault or signal; safe state entered).
+  /// With `block_ns`, each block's execution time is written there (Graph::tick_timed).
+  bool run_one(std::int64_t n, std::int64_t* block_ns = nullptr);
+  /// A fault found outside the tick (a missed deadline); the caller enters the safe state.
+  void fail(std::int64_t n, const char* kind, const std::string& block, const std::string& why);
+  RunResult& result() { return r_; }
+  Logger* logger() { return logger_; }
+
+ private:
+  Graph& g_;
+  RunResult& r_;
+  Logger* logger_;
+  bool nan_check_;
+};
+
+void progress_bar(double frac, double t_s, double total_s, double speed);
+void run_paced(Graph& g, const RunOptions& o, TickRunner& tr, RunResult& r);
+
+}  // namespace pneuma::detail
