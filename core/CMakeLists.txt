@@ -2,6 +2,19 @@
 add_library(pneuma_api INTERFACE)
 target_include_directories(pneuma_api INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pneuma_api INTERFACE Boost::headers)
+# The plugin interface digest: any change to the headers a plugin sees changes it, so a
+# plugin built against other headers is refused instead of crashing (plugin.hpp).
+file(GLOB api_headers ${CMAKE_CURRENT_SOURCE_DIR}/include/pneuma/*.hpp)
+list(SORT api_headers)
+set(api_text "")
+foreach(h IN LISTS api_headers)
+  file(READ ${h} content)
+  string(APPEND api_text "${content}")
+endforeach()
+string(SHA256 api_digest "${api_text}")
+string(SUBSTRING ${api_digest} 0 16 api_digest)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${api_headers})
+target_compile_definitions(pneuma_api INTERFACE PNEUMA_API_DIGEST="${api_digest}")
 
 # pneuma_core: graph loading, validation, scheduling, plugins, logging, running.
 add_library(pneuma_core STATIC

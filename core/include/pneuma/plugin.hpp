@@ -32,10 +32,15 @@ constexpr std::uint64_t fnv1a(const char* s, std::uint64_t h = 14695981039346656
 constexpr std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return (h ^ v) * 1099511628211ull; }
 }  // namespace detail
 
+#ifndef PNEUMA_API_DIGEST
+#define PNEUMA_API_DIGEST "unknown"
+#endif
+
 /// Hash of what a plugin and the framework must agree on: the compiler, the C++
-/// library ABI and the layout of the types that cross the boundary.
+/// library ABI, the digest of the API headers (set by CMake) and the layout of the
+/// types that cross the boundary.
 constexpr std::uint64_t interface_hash() {
-  std::uint64_t h = detail::fnv1a("pneuma block api 1;" __VERSION__);
+  std::uint64_t h = detail::fnv1a("pneuma block api 1;" __VERSION__ ";" PNEUMA_API_DIGEST);
   h = detail::mix(h, sizeof(Block));
   h = detail::mix(h, sizeof(Tick));
   h = detail::mix(h, sizeof(Real) + sizeof(Reals) + sizeof(Choice) + sizeof(OutputDoc));

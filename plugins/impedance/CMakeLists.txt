@@ -1,0 +1,20 @@
+# impedance: conventional (eq. 3–7) and Hammerstein adaptive (eq. 8–21) impedance
+# controllers and the contact judger. pneuma_impedance_model is the maths without the
+# framework (unit tests and the benchmark link it); the plugin wraps it in blocks.
+add_library(pneuma_impedance_model STATIC
+  linear_element.cpp
+  lyapunov.cpp
+  hammerstein_law.cpp
+  conventional_impedance.cpp
+  hammerstein_impedance.cpp)
+target_include_directories(pneuma_impedance_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pneuma_impedance_model PUBLIC Eigen3::Eigen)
+# Linked into a plugin: same visibility rules as the plugin itself (DESIGN.md §3).
+target_compile_options(pneuma_impedance_model PRIVATE -fno-gnu-unique)
+set_target_properties(pneuma_impedance_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pneuma_add_plugin(impedance
+  SOURCES plugin.cpp conventional_block.cpp hammerstein_block.cpp judger_block.cpp
+  LIBS pneuma_impedance_model)
+
+set_property(GLOBAL APPEND PROPERTY PNEUMA_BENCH_LIBS pneuma_impedance_model)

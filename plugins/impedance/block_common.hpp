@@ -1,0 +1,65 @@
+// What the impedance blocks share: the reading of mode/law/axis/direction/length_unit
+// and the common ports. Ports carry SI (m, N); x_p, x and x_r are arc lengths s = R θ
+// per axis [s_X, s_Y] (DESIGN.md §4.10, from kinematics.forward); the contact acts
+// along one axis, the other passes x_r = x_p through.
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pneuma/block.hpp"
+#include "reference_law.hpp"
+#include "step_result.hpp"
+
+namespace pneuma::impedance {
+
+struct ImpedancePorts {
+  Input<double> x_p, x, force, force_ref;
+  Input<bool> contact;
+  Output<double> x_r, dx, force_error;
+  int axis = 1;
+
+  void declare(Config& c) {
+    c.input("x_p", x_p, {.size = 2, .unit = "m", .doc = "planned arc lengths [s_X, s_Y] (R θ_p)"});
+    c.input("x", x, {.size = 2, .unit = "m", .doc = "measured arc lengths [s_X, s_Y] (R θ)"});
+    c.input("force", force, {.unit = "N", .doc = "contact force F >= 0 (F/T sensor)"});
+    c.input("force_ref", force_ref, {.unit = "N", .doc = "desired contact force F_r"});
+    c.input("contact", contact, {.doc = "contact judger's decision (eq. 7's switch)"});
+    c.output("x_r", x_r, {.size = 2, .unit = "m", .doc = "reference arc lengths for the inner loop"});
+    c.output("dx", dx, {.unit = "m", .doc = "position correction Δx' along the contact axis"});
+    c.output("force_error", force_error, {.unit = "N", .doc = "F_e = F − F_r"});
+  }
+  void write(const StepResult& r) noexcept {
+    x_r[0] = x_p[0];
+    x_r[1] = x_p[1];
+    x_r[axis] = r.x_r;
+    dx = r.dx;
+    force_error = r.fe;
+  }
+};
+
+/// Reads the settings every impedance block has; `default_unit` is "m" or "mm".
+inline ImpedanceSettings read_settings(Config& c, ImpedancePorts& ports, const char* default_unit) {
+  ImpedanceSettings s;
+  s.mode = c.choice("mode", {.def = "working", .choices = {"working", "paper"},
+                             .doc = "paper: the equations as printed; working: DESIGN.md §4 reading"}) == "paper"
+               ? Mode::paper
+               : Mode::working;
+  s.law = c.choice("law", {.def = "measured", .choices = {"measured", "planned"},
+                           .doc = "eq. 7: x_r = x − Δx' (measured) or classic x_p − Δx' (planned)"}) == "planned"
+              ? ReferenceLaw::planned
+              : ReferenceLaw::measured;
+  ports.axis = static_cast<int>(c.integer("axis", {.def = 1, .min = 0, .max = 1,
+                                                   .doc = "contact axis: 0 = θ_X, 1 = θ_Y"}));
+  s.direction = static_cast<double>(c.integer(
+      "direction", {.def = 1, .min = -1, .max = 1, .doc = "+1: pushing along +s raises F; −1: along −s"}));
+  if (s.direction == 0.0) c.error("parameter 'direction' must be +1 or -1");
+  s.length_scale = c.choice("length_unit", {.def = default_unit, .choices = {"m", "mm"},
+                                            .doc = "length unit of the internal arithmetic (ports stay SI)"}) == "mm"
+                       ? 1000.0
+                       : 1.0;
+  return s;
+}
+
+}  // namespace pneuma::impedance

@@ -1,0 +1,58 @@
+// impedance.conventional — conventional impedance controller, eq. (3)–(7).
+//
+//   M_d Δẍ' + C_d Δẋ' + K_d Δx' = F − F_r         (eq. 4–6, exact discretisation at the
+//                                                  block's period; M_d = C_d = 0: static)
+//   x_r = x − d·Δx' in contact, x_p outside      (eq. 7, law: measured; DESIGN §4.1)
+//   x_r = x_p − d·Δx' in contact                  (law: planned, the classic form)
+// Inputs:  x_p double[2] m, x double[2] m (arc lengths R θ per axis), force N (F >= 0),
+//          force_ref N (F_r), contact bool (impedance.judger).
+// Outputs: x_r double[2] m, dx m (Δx'), force_error N (F_e).
+// Params:  K_d N/m (> 0 if C_d = M_d = 0; default 10 N/mm, paper §IV), C_d N·s/m (>= 0),
+//          M_d N·s²/m (>= 0); axis 0|1 (default 1 = θ_Y); direction ±1 (default +1);
+//          law measured|planned; length_unit m|mm (internal arithmetic only);
+//          mode working|paper — working (default): the element runs only in contact and
+//          restarts from rest at each contact (§4.2); paper: it runs on every tick with
+//          F_e = F − F_r and contact only switches x_r.
+#include <stdexcept>
+
+#include "block_common.hpp"
+#include "blocks.hpp"
+#include "conventional_impedance.hpp"
+
+namespace pneuma::impedance {
+
+namespace {
+
+class ConventionalBlock final : public Block {
+ public:
+  void configure(Config& c) override {
+    const ImpedanceSettings s = read_settings(c, ports_, "m");
+    const double k = c.real("K_d", {.def = 1e4, .unit = "N/m", .min = 0.0, .doc = "desired stiffness"});
+    const double d = c.real("C_d", {.def = 0.0, .unit = "N*s/m", .min = 0.0, .doc = "desired damping"});
+    const double m = c.real("M_d", {.def = 0.0, .unit = "N*s^2/m", .min = 0.0, .doc = "desired inertia"});
+    ports_.declare(c);
+    try {
+      model_ = ConventionalImpedance(s, m, d, k, c.period_s());
+    } catch (const std::invalid_argument& e) {
+      c.error(e.what());
+    }
+    c.state("element", {model_.element().state().data(), 2}, "linear element state [M Δẋ', M Δx'] (or [0, Δx'])");
+  }
+  void activate() override { model_.reset(); }
+  void step(const Tick&) override {
+    const int a = ports_.axis;
+    ports_.write(model_.step(ports_.x_p[a], ports_.x[a], *ports_.force, *ports_.force_ref, *ports_.contact));
+  }
+
+ private:
+  ImpedancePorts ports_;
+  ConventionalImpedance model_;
+};
+
+}  // namespace
+
+void register_conventional(Registry& r) {
+  r.add<ConventionalBlock>("conventional", "conventional impedance controller, eq. 3–7 (x_r from F − F_r)");
+}
+
+}  // namespace pneuma::impedance

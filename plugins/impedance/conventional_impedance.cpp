@@ -1,0 +1,24 @@
+#include "conventional_impedance.hpp"
+
+namespace pneuma::impedance {
+
+ConventionalImpedance::ConventionalImpedance(const ImpedanceSettings& s, double m_d, double c_d,
+                                             double k_d, double period_s)
+    : s_(s), element_(m_d / s.length_scale, c_d / s.length_scale, k_d / s.length_scale, period_s) {}
+
+StepResult ConventionalImpedance::step(double x_p, double x, double force, double force_ref,
+                                       bool contact) noexcept {
+  StepResult r;
+  r.fe = force - force_ref;
+  const bool run = contact || s_.mode == Mode::paper;
+  if (run) {
+    r.dx = element_.output(r.fe) / s_.length_scale;
+    element_.advance(r.fe);
+  } else {
+    element_.reset();
+  }
+  r.x_r = reference(s_, contact, x_p, x, r.dx);
+  return r;
+}
+
+}  // namespace pneuma::impedance

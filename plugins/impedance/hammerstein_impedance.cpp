@@ -1,0 +1,58 @@
+#include "hammerstein_impedance.hpp"
+
+#include <stdexcept>
+
+#include "lyapunov.hpp"
+
+namespace pneuma::impedance {
+
+Vector4 HammersteinImpedance::gamma_for(double m, double c, double k, double length_scale) {
+  return gamma_eq26(k / length_scale, c / length_scale, m / length_scale);
+}
+
+HammersteinImpedance::HammersteinImpedance(const HammersteinSettings& s, double m, double c,
+                                           double k, double period_s)
+    : s_(s), period_s_(period_s) {
+  if (!(m > 0.0 && c > 0.0 && k > 0.0))
+    throw std::invalid_argument("the Hammerstein linear element needs K_d, C_d, M_d > 0 (eq. 8, 15)");
+  const double ls = s.base.length_scale;
+  m_ = m / ls;
+  c_ = c / ls;
+  k_ = k / ls;
+  element_ = LinearElement(m_, c_, k_, period_s);
+  p_ = solve_lyapunov(element_.a(), Eigen::Matrix2d::Identity());
+  alpha_ = s.alpha0;
+}
+
+void HammersteinImpedance::reset() noexcept {
+  element_.reset();
+  alpha_ = s_.alpha0;
+  dx_prev_ = 0.0;
+}
+
+StepResult HammersteinImpedance::step(double x_p, double x, double force, double force_ref,
+                                      bool contact) noexcept {
+  StepResult r;
+  r.fe = force - force_ref;
+  const bool paper = s_.base.mode == Mode::paper;
+  if (contact || paper) {
+    const double dx = element_.output(0.0);  // second order: no feedthrough
+    if (paper) {
+      alpha_ = project_eq21(adapt_eq20(alpha_, s_.gamma, r.fe, dx, dx_prev_, k_, c_, m_, period_s_));
+    } else {
+      const double bpx = p_.row(0).dot(element_.state());  // Bᵀ P x_st, B = [1, 0]ᵀ
+      alpha_ = project_monotone(adapt_normalised(alpha_, s_.gamma, r.fe, bpx, period_s_), s_.bounds);
+    }
+    element_.advance(static_map(alpha_, r.fe));
+    dx_prev_ = dx;
+    r.dx = dx / s_.base.length_scale;
+  } else {
+    element_.reset();
+    dx_prev_ = 0.0;
+    if (s_.outside == OutsideContact::reset) alpha_ = s_.alpha0;
+  }
+  r.x_r = reference(s_.base, contact, x_p, x, r.dx);
+  return r;
+}
+
+}  // namespace pneuma::impedance

@@ -1,0 +1,175 @@
+// plant.wrist — the pneumatic-muscle bionic wrist with its environment (model/wrist.hpp).
+//
+// Equations: Tondu–Lopez muscles F = π r0² p_g [a(1 − kε)² − b] with braid volume, eq. 22
+// lengths and lever arms (r_x: muscles 1–2 on θ_X, r_y: 3–4 on θ_Y), ISO 6358 valves with
+// delays, polytropic chambers, J θ̈ = τ_muscles + τ_gravity − friction + τ_end stop + τ_contact,
+// contact with eq. 2 / eq. 27 environments (model/environment.hpp). Fixed-step RK4,
+// `substeps` per period of the block, integer substep time: deterministic.
+// Which muscle raises θ (eq. 22, DESIGN §4.11): muscle 2 raises θ_X, muscle 4 raises θ_Y;
+// muscles 1 and 3 lower them.
+//
+// Input   valves  bool[8]  [m1 inlet, m1 exhaust, m2 inlet, m2 exhaust, …, m4 exhaust]; true = open
+//                          (read in update(): no output depends on it within the tick)
+// Outputs theta   double[2] rad   [θ_X, θ_Y]      omega   double[2] rad/s
+//         pressure double[4] Pa absolute          length  double[4] m (muscle lengths)
+//         wrench  double[6] N, N·m  [Fx, Fy, Fz, Tx, Ty, Tz]: environment on the end effector,
+//                 torque about the joint centre (Ty = −F·R in the paper's case)
+//         force   double N ≥ 0 (the paper's F)    penetration double m ≥ 0
+//         x_ee    double[3] m end effector         x_env  double[3] m environment surface point
+//         in_contact bool
+// Parameters (SI; defaults from DESIGN.md §5 or chosen, see the resolve note):
+//   substeps 1–1000 (2: RK4 at 2 kHz for a 1 ms tick; see check_wrist_step)
+//   alpha0 rad [5°, 54°] 28°; eps_max [0.05, 0.4] 0.21; r0 m 5.7 mm; r_volume m 10 mm;
+//   dead_volume m³ 5 cm³; braid_friction [0, 1] 0.3; precontraction [0, eps_max) 0.10;
+//   l0 m[4] 170 mm each; r_x, r_y m 25 mm; valve_conductance m³/(s·Pa) 1.5e-9 (0.15 dm³/(s·bar));
+//   valve_critical_ratio [0, 0.95] 0.35; valve_delay_open, valve_delay_close s [0, 0.1] 10 ms;
+//   supply_gauge Pa [0, 10 bar] 4 bar GAUGE; atmosphere Pa 101325 absolute; temperature K 293.15;
+//   n_fill [1, 1.4] 1.3; n_exhaust [1, 1.4] 1.1; inertia kg·m² 1.5e-3; viscous N·m·s/rad 0.02;
+//   coulomb N·m 0.02; friction_speed rad/s 0.2; mass kg 0.3; com m 60 mm; gravity m/s²[3] (0, 0, −9.81);
+//   limit rad 40°; limit_stiffness N·m/rad 500; limit_damping N·m·s/rad 2; lever m 100 mm;
+//   theta0 rad[2] 0; p0 Pa[4] absolute 3 bar; env + env_* (env_config.cpp), default env: none.
+#include <cmath>
+
+#include "env_config.hpp"
+#include "plant/model/step_check.hpp"
+#include "plant/model/wrist.hpp"
+#include "plant_blocks.hpp"
+
+namespace pneuma::plant {
+
+namespace {
+
+constexpr double kDeg = 3.141592653589793 / 180.0;
+
+class WristBlock final : public Block {
+ public:
+  void configure(Config& c) override {
+    WristParams p;
+    substeps_ = static_cast<int>(c.integer("substeps", {.def = 2, .min = 1, .max = 1000,
+                                                        .doc = "RK4 steps per period of the block"}));
+    MuscleParams& m = p.muscle;
+    m.alpha0_rad = c.real("alpha0", {.def = m.alpha0_rad, .unit = "rad", .min = 5 * kDeg, .max = 54 * kDeg,
+                                     .doc = "braid angle at rest (Tondu–Lopez; a > b needs < 54.7°)"});
+    m.eps_max = c.real("eps_max", {.def = m.eps_max, .min = 0.05, .max = 0.4, .doc = "maximum contraction (paper: 21 %)"});
+    m.r0_force_m = c.real("r0", {.def = m.r0_force_m, .unit = "m", .min = 1e-3, .max = 0.05,
+                                 .doc = "force-calibration radius: F(ε=0, 5 bar) = 310 N at 5.7 mm"});
+    m.r_volume_m = c.real("r_volume", {.def = m.r_volume_m, .unit = "m", .min = 1e-3, .max = 0.05,
+                                       .doc = "radius used for the chamber volume"});
+    m.dead_volume_m3 = c.real("dead_volume", {.def = m.dead_volume_m3, .unit = "m^3", .min = 1e-8, .max = 1e-3,
+                                              .doc = "fittings and tube per muscle"});
+    m.braid_friction = c.real("braid_friction", {.def = m.braid_friction, .min = 0.0, .max = 1.0,
+                                                 .doc = "dry braid friction as a fraction of π r0² p_g"});
+    WristGeometry& g = p.geometry;
+    g.precontraction = c.real("precontraction", {.def = g.precontraction, .min = 0.0, .max = 0.3,
+                                                 .doc = "contraction of every muscle at θ = 0 (L_n = L0/(1 − ε))"});
+    const auto l0 = c.reals("l0", {.def = std::vector<double>(g.l0_m.begin(), g.l0_m.end()), .unit = "m", .min = 0.02,
+                                   .max = 1.0, .size = 4, .doc = "L0i of eq. 22: muscle lengths at θ = 0"});
+    for (int i = 0; i < 4; ++i) g.l0_m[i] = l0[i];
+    g.r_x_m = c.real("r_x", {.def = g.r_x_m, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_X pair"});
+    g.r_y_m = c.real("r_y", {.def = g.r_y_m, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_Y pair"});
+    p.inlet.conductance = c.real("valve_conductance", {.def = p.inlet.conductance, .unit = "m^3/(s*Pa)", .min = 1e-12,
+                                                       .max = 1e-6, .doc = "ISO 6358 sonic conductance C"});
+    p.inlet.critical_ratio = c.real("valve_critical_ratio", {.def = p.inlet.critical_ratio, .min = 0.0, .max = 0.95,
+                                                             .doc = "ISO 6358 critical pressure ratio b"});
+    p.exhaust = p.inlet;
+    p.delay_open_s = c.real("valve_delay_open", {.def = p.delay_open_s, .unit = "s", .min = 0.0, .max = 0.1,
+                                                 .doc = "opening delay (paper: 10 ms response)"});
+    p.delay_close_s = c.real("valve_delay_close", {.def = p.delay_close_s, .unit = "s", .min = 0.0, .max = 0.1,
+                                                   .doc = "closing delay"});
+    PneumaticParams& a = p.gas;
+    a.supply_gauge_pa = c.real("supply_gauge", {.def = a.supply_gauge_pa, .unit = "Pa", .min = 0.0, .max = 10e5,
+                                                .doc = "supply pressure, GAUGE (paper: about 4 bar)"});
+    a.atmosphere_pa = c.real("atmosphere", {.def = a.atmosphere_pa, .unit = "Pa", .min = 5e4, .max = 1.2e5,
+                                            .doc = "ambient pressure, absolute"});
+    a.temperature_k = c.real("temperature", {.def = a.temperature_k, .unit = "K", .min = 200.0, .max = 400.0,
+                                             .doc = "supply and chamber gas temperature"});
+    a.n_fill = c.real("n_fill", {.def = a.n_fill, .min = 1.0, .max = 1.4, .doc = "polytropic exponent, filling"});
+    a.n_exhaust = c.real("n_exhaust", {.def = a.n_exhaust, .min = 1.0, .max = 1.4,
+                                       .doc = "polytropic exponent, exhausting and closed"});
+    JointParams& j = p.joint;
+    j.inertia_kgm2 = c.real("inertia", {.def = j.inertia_kgm2, .unit = "kg*m^2", .min = 1e-6, .max = 1.0,
+                                        .doc = "inertia of each axis"});
+    j.viscous_nms = c.real("viscous", {.def = j.viscous_nms, .unit = "N*m*s/rad", .min = 0.0, .max = 10.0,
+                                       .doc = "viscous joint friction"});
+    j.coulomb_nm = c.real("coulomb", {.def = j.coulomb_nm, .unit = "N*m", .min = 0.0, .max = 10.0,
+                                      .doc = "Coulomb joint friction"});
+    j.friction_speed_rad_s = c.real("friction_speed", {.def = j.friction_speed_rad_s, .unit = "rad/s", .min = 1e-3,
+                                                       .max = 10.0, .doc = "dry friction is linear below this speed"});
+    j.mass_kg = c.real("mass", {.def = j.mass_kg, .unit = "kg", .min = 0.0, .max = 10.0, .doc = "mass on the lever"});
+    j.com_m = c.real("com", {.def = j.com_m, .unit = "m", .min = 0.0, .max = 1.0, .doc = "its distance from the joint"});
+    const auto gv = c.reals("gravity", {.def = std::vector<double>{0.0, 0.0, -9.81}, .unit = "m/s^2", .min = -20.0,
+                                        .max = 20.0, .size = 3, .doc = "gravity in the joint frame (z: towards the hand)"});
+    j.gravity = Vec3(gv[0], gv[1], gv[2]);
+    j.limit_rad = c.real("limit", {.def = j.limit_rad, .unit = "rad", .min = 1 * kDeg, .max = 90 * kDeg,
+                                   .doc = "end stops at ±limit on both axes"});
+    j.limit_stiffness_nm_rad = c.real("limit_stiffness", {.def = j.limit_stiffness_nm_rad, .unit = "N*m/rad",
+                                                          .min = 1.0, .max = 1e6, .doc = "end-stop stiffness"});
+    j.limit_damping_nms = c.real("limit_damping", {.def = j.limit_damping_nms, .unit = "N*m*s/rad", .min = 0.0,
+                                                   .max = 1e3, .doc = "end-stop damping (never pulls)"});
+    j.lever_m = c.real("lever", {.def = j.lever_m, .unit = "m", .min = 0.01, .max = 1.0,
+                                 .doc = "joint to end effector (paper: 100 mm)"});
+    const auto th0 = c.reals("theta0", {.def = std::vector<double>{0.0, 0.0}, .unit = "rad", .min = -j.limit_rad,
+                                        .max = j.limit_rad, .size = 2, .doc = "initial [θ_X, θ_Y]"});
+    p.theta0_rad = Vec2(th0[0], th0[1]);
+    const auto p0 = c.reals("p0", {.def = std::vector<double>(p.p0_pa.begin(), p.p0_pa.end()), .unit = "Pa",
+                                   .min = 0.0, .max = 20e5, .size = 4, .doc = "initial chamber pressures, absolute"});
+    for (int i = 0; i < 4; ++i) p.p0_pa[i] = p0[i];
+    const EnvironmentParams env = configure_environment(c, "none");
+
+    if (g.precontraction >= m.eps_max) c.error("parameter 'precontraction' must be below 'eps_max'");
+    for (int i = 0; i < 4; ++i)
+      if (g.l0_m[i] <= 2.0 * std::max(g.r_x_m, g.r_y_m))
+        c.error("parameter 'l0' must exceed twice r_x and r_y (eq. 22 geometry)");
+    const double h = c.period_s() / substeps_;
+    if (!c.describing()) {
+      const std::string why = check_wrist_step(p, env, h);
+      if (!why.empty()) c.error(why);
+    }
+    model_.configure(p, env, h, c.seed());
+
+    c.input("valves", valves_, {.size = 8, .doc = "[m1 in, m1 out, m2 in, m2 out, m3 in, m3 out, m4 in, m4 out]; true = open"});
+    const auto from_state = std::vector<std::string>{};
+    c.output("theta", theta_, {.size = 2, .unit = "rad", .doc = "[θ_X, θ_Y]", .depends_on = from_state});
+    c.output("omega", omega_, {.size = 2, .unit = "rad/s", .doc = "joint rates", .depends_on = from_state});
+    c.output("pressure", pressure_, {.size = 4, .unit = "Pa", .doc = "chamber pressures, absolute", .depends_on = from_state});
+    c.output("length", length_, {.size = 4, .unit = "m", .doc = "muscle lengths (eq. 22)", .depends_on = from_state});
+    declare_contact_outputs(c, ports_);
+    c.state("x", {model_.state().data(), static_cast<std::size_t>(WristModel::kN)},
+            "θ_X, θ_Y, ω_X, ω_Y, p1..p4, environment u, u̇");
+    c.use_update();
+  }
+  void activate() override { model_.reset(); }
+  void step(const Tick&) override {
+    const WristOutputs o = model_.outputs();
+    for (int k = 0; k < 2; ++k) {
+      theta_[k] = o.theta[k];
+      omega_[k] = o.omega[k];
+    }
+    for (int i = 0; i < 4; ++i) {
+      pressure_[i] = o.pressure_pa[i];
+      length_[i] = o.length_m[i];
+    }
+    write_contact_outputs(ports_, o.contact);
+  }
+  void update(const Tick&) override {
+    WristModel::Valves v{};
+    for (int k = 0; k < 8; ++k) v[k] = valves_[k];
+    model_.advance(v, substeps_);
+    if (!model_.state().allFinite()) fault("plant.wrist: state is not finite");
+  }
+
+ private:
+  WristModel model_;
+  int substeps_ = 2;
+  Input<bool> valves_;
+  Output<double> theta_, omega_, pressure_, length_;
+  ContactPorts ports_;
+};
+
+}  // namespace
+
+void register_wrist(Registry& r) {
+  r.add<WristBlock>("wrist", "pneumatic-muscle wrist: 4 muscles, 8 valves, 2 joints, environment (RK4 substeps)");
+}
+
+}  // namespace pneuma::plant

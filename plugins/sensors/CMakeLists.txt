@@ -1,0 +1,8 @@
+# sensors: the rig's angle sensor and six-axis force/torque sensor, simulated.
+add_library(pneuma_sensors_model STATIC model/ft_sensor.cpp)
+target_include_directories(pneuma_sensors_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(pneuma_sensors_model PUBLIC pneuma_api)
+target_compile_options(pneuma_sensors_model PRIVATE -fno-gnu-unique)
+set_target_properties(pneuma_sensors_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+pneuma_add_plugin(sensors SOURCES plugin.cpp angle_block.cpp ft_block.cpp LIBS pneuma_sensors_model)

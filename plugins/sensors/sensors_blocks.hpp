@@ -1,0 +1,11 @@
+#pragma once
+
+#include "pneuma/block.hpp"
+#include "pneuma/plugin.hpp"
+
+namespace pneuma::sensors {
+
+void register_angle(Registry& r);
+void register_ft(Registry& r);
+
+}  // namespace pneuma::sensors

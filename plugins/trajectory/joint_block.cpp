@@ -1,0 +1,71 @@
+// trajectory.joint — reference joint angles θ_p(t) for one axis, the other held.
+//   shape sine | square | step | ramp | smooth_square (shapes.hpp):
+//   sine θ = c + A sin(ω t + φ) (paper §IV: A = π/9, ω = π/6 rad/s, the defaults);
+//   square θ = c + A square(ω t, duty) (paper §V: A = π/12, ω = π/2, 50 %, c = π/12);
+//   step, ramp (to c + A over ramp_time); smooth_square (quintic edges, bounded jerk).
+// t = tick time − start (from the integer tick).
+// Outputs: theta double[2] rad [θ_X, θ_Y] (the moving axis gets the shape, the other `hold`).
+// Params:  shape (default sine); amplitude rad (default 20deg); offset rad (0); omega rad/s
+//          (> 0, default π/6); phase rad; duty % (0, 100), default 50; ramp_time s (> 0);
+//          transition s (> 0, smooth_square: must fit in each part of the period);
+//          start s (>= 0); axis 0|1 (default 1 = θ_Y); hold rad (other axis, default 0).
+#include <numbers>
+
+#include "pneuma/block.hpp"
+#include "pneuma/plugin.hpp"
+#include "shapes.hpp"
+
+namespace pneuma::trajectory {
+
+namespace {
+
+class JointBlock final : public Block {
+ public:
+  void configure(Config& c) override {
+    const std::string shape = c.choice("shape", {.def = "sine",
+                                                 .choices = {"sine", "square", "step", "ramp", "smooth_square"},
+                                                 .doc = "the reference's shape"});
+    p_.shape = shape == "square" ? Shape::square
+               : shape == "step" ? Shape::step
+               : shape == "ramp" ? Shape::ramp
+               : shape == "smooth_square" ? Shape::smooth_square
+                                          : Shape::sine;
+    constexpr double pi = std::numbers::pi;
+    p_.amplitude = c.real("amplitude", {.def = pi / 9, .unit = "rad", .doc = "A"});
+    p_.offset = c.real("offset", {.def = 0.0, .unit = "rad", .doc = "c"});
+    p_.omega = c.real("omega", {.def = pi / 6, .unit = "rad/s", .min = 1e-9, .doc = "ω (period 2π/ω)"});
+    p_.phase = c.real("phase", {.def = 0.0, .unit = "rad", .doc = "φ (sine)"});
+    p_.duty = c.real("duty", {.def = 50.0, .min = 0.0, .max = 100.0, .doc = "% of the period high (square)"});
+    p_.ramp_time = c.real("ramp_time", {.def = 1.0, .unit = "s", .min = 1e-9, .doc = "ramp duration"});
+    p_.transition = c.real("transition", {.def = 0.2, .unit = "s", .min = 1e-6, .doc = "edge time (smooth_square)"});
+    start_ = c.real("start", {.def = 0.0, .unit = "s", .min = 0.0, .doc = "time the shape starts"});
+    axis_ = static_cast<int>(c.integer("axis", {.def = 1, .min = 0, .max = 1, .doc = "moving axis: 0 = θ_X, 1 = θ_Y"}));
+    hold_ = c.real("hold", {.def = 0.0, .unit = "rad", .doc = "angle of the other axis"});
+    if (p_.shape == Shape::smooth_square) {
+      const double period = 2 * pi / p_.omega;
+      const double shortest = period * std::min(p_.duty, 100.0 - p_.duty) / 100.0;
+      if (p_.transition > shortest)
+        c.error("transition (" + std::to_string(p_.transition) + " s) must fit in the shorter part of the period (" +
+                std::to_string(shortest) + " s)");
+    }
+    c.output("theta", theta_, {.size = 2, .unit = "rad", .doc = "[θ_X, θ_Y] reference"});
+  }
+  void step(const Tick& tk) override {
+    theta_[axis_] = evaluate(p_, tk.t - start_);
+    theta_[1 - axis_] = hold_;
+  }
+
+ private:
+  ShapeParams p_;
+  double start_ = 0.0, hold_ = 0.0;
+  int axis_ = 1;
+  Output<double> theta_;
+};
+
+}  // namespace
+
+}  // namespace pneuma::trajectory
+
+PNEUMA_PLUGIN("trajectory", "1.0.0") {
+  registry.add<pneuma::trajectory::JointBlock>("joint", "θ_p(t): sine, square, step, ramp or smooth square");
+}

@@ -1,0 +1,22 @@
+# Controllers: one test per equation (models only) and graph-level tests (blocks + plant).
+pneuma_add_test(test_control
+  SOURCES test_lyapunov.cpp test_linear_element.cpp test_hammerstein_law.cpp test_impedance.cpp
+          test_psa_mfac.cpp test_kinematics.cpp test_trajectory.cpp test_supervisor.cpp
+  LIBS pneuma_impedance_model pneuma_mfac_model pneuma_kinematics_model pneuma_trajectory_model
+       pneuma_safety_model
+  LABELS control)
+
+# Graph-level tests of the control blocks on plants made of basic blocks.
+pneuma_add_test(test_control_graph
+  SOURCES test_graph_blocks.cpp test_graph_safety.cpp
+  LIBS pneuma_testing
+  LABELS control graph)
+
+# Acceptance on the ideal servo (plant.servo) and on the pneumatic wrist: need the plant,
+# sensors and valve_pwm plugins.
+if(TARGET pneuma_plant)
+  pneuma_add_test(test_control_servo SOURCES test_graph_servo.cpp LIBS pneuma_testing LABELS control graph)
+endif()
+if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm)
+  pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp LIBS pneuma_testing LABELS control graph slow)
+endif()
