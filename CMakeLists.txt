@@ -48,7 +48,7 @@ foreach(list_file IN LISTS plugin_lists)
   endif()
 endforeach()
 
-if(EXISTS ${PROJECT_SOURCE_DIR}/identification/CMakeLists.txt)
+if(EXISTS ${PROJECT_SOURCE_DIR}/identification/CMakeLists.txt AND NOT "identification" IN_LIST PNEUMA_SKIP)
   add_subdirectory(identification)
 endif()
 add_subdirectory(tools)

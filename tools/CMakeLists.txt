@@ -1,3 +1,6 @@
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reproduce/CMakeLists.txt AND NOT "reproduce" IN_LIST PNEUMA_SKIP)
+  add_subdirectory(reproduce)
+endif()
 add_subdirectory(cli)
 if(PNEUMA_BUILD_BENCH)
   add_subdirectory(bench)

@@ -1,5 +1,7 @@
 #include "pneuma/core/graph.hpp"
 
+#include "pneuma/core/swap.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -16,6 +18,8 @@ Graph::~Graph() {
   }
   exec_.clear();
   blocks_.clear();  // instances go before the libraries that hold their code
+  scheduled_.clear();
+  retired_.clear();
 }
 
 void Graph::activate() {
@@ -60,6 +64,7 @@ std::int64_t mono_ns() {
 }  // namespace
 
 void Graph::tick_timed(std::int64_t* ns) {
+  if (n_ == next_scheduled_tick_) apply_scheduled();
   const Tick tk{n_, static_cast<double>(n_ * tick_ns_) / 1e9};
   for (std::size_t k = 0; k < exec_.size(); ++k) {
     Exec& e = exec_[k];

@@ -6,9 +6,26 @@
 #include "config_impl.hpp"
 #include "pneuma/core/graph.hpp"
 #include "pneuma/core/units.hpp"
+#include "build_detail.hpp"
+#include "pneuma/core/swap.hpp"
 #include "schedule.hpp"
 
 namespace pneuma {
+
+bool detail::configure_instance(BlockInstance& inst, const BlockType& bt, const YNode& params, Diagnostics& diags,
+                                std::uint64_t graph_seed, std::int64_t tick_ns, FaultState* fault) {
+  inst.block = bt.make();
+  inst.block->attach_fault_state(fault);
+  detail::ConfigImpl cfg(inst, params, diags, graph_seed, tick_ns, false);
+  try {
+    inst.block->configure(cfg);
+  } catch (const std::exception& e) {
+    cfg.error(std::string("configure failed: ") + e.what());
+  }
+  cfg.finish();
+  if (cfg.failed()) inst.block.reset();
+  return inst.block != nullptr;
+}
 
 namespace {
 
@@ -68,12 +85,26 @@ class GraphBuilder {
       g_.exec_.push_back({inst.block.get(), inst.period_ticks, inst.offset_ticks + 1, false});
       if (inst.uses_update) g_.update_idx_.push_back(k);
     }
-    return true;
+    for (auto& [name, lib] : loader.loaded()) g_.libs_.emplace(name, std::move(lib));
+    loader.loaded().clear();
+    // scheduled swaps: prepared now, so that their errors are load errors
+    auto swaps = spec.swaps;
+    std::stable_sort(swaps.begin(), swaps.end(), [](const SwapSpec& a, const SwapSpec& b) { return a.at_ns < b.at_ns; });
+    for (const auto& s : swaps) {
+      auto plan = g_.prepare_swap(s.block, s.type, s.params, s.library, s.loc, d_);
+      if (!plan) continue;
+      plan->at_tick = s.at_ns / spec.tick_ns;
+      g_.scheduled_.push_back(std::move(plan));
+    }
+    g_.applied_.reserve(g_.scheduled_.size());
+    g_.next_scheduled_tick_ = g_.scheduled_.empty() ? -1 : g_.scheduled_.front()->at_tick;
+    return d_.empty();
   }
 
  private:
   void instantiate(const BlockSpec& bs, PluginLoader& loader) {
     BlockInstance inst;
+    inst.param_values = bs.params;
     inst.name = bs.name;
     inst.type = bs.type;
     inst.loc = bs.loc;
@@ -106,18 +137,7 @@ class GraphBuilder {
       }
       if (inst.library && bt == nullptr) unknown_type(bs, loader, "");
     }
-    if (bt != nullptr) {
-      inst.block = bt->make();
-      inst.block->attach_fault_state(&g_.fault_);
-      detail::ConfigImpl cfg(inst, bs.params, d_, g_.spec_.seed, tick, false);
-      try {
-        inst.block->configure(cfg);
-      } catch (const std::exception& e) {
-        cfg.error(std::string("configure failed: ") + e.what());
-      }
-      cfg.finish();
-      if (cfg.failed()) inst.block.reset();
-    }
+    if (bt != nullptr) detail::configure_instance(inst, *bt, bs.params, d_, g_.spec_.seed, tick, &g_.fault_);
     g_.blocks_.push_back(std::move(inst));
   }
 
@@ -131,17 +151,19 @@ class GraphBuilder {
                               (known.empty() ? "none found" : join(known)));
   }
 
-  // Sizes the arenas for every output and every constant input, then binds outputs.
+  // Sizes the arenas: every output, then a spare pool for the outputs of blocks swapped
+  // in later that the block they replace did not have, then room for constant inputs.
   bool allocate() {
-    std::size_t n[3] = {0, 0, 0};
+    std::size_t n[3] = {0, 0, 0}, c[3] = {0, 0, 0};
     for (const auto& inst : g_.blocks_) {
       if (!inst.block) continue;
       for (const auto& o : inst.outputs) n[static_cast<int>(o.type.kind)] += o.type.size;
-      for (const auto& i : inst.inputs) n[static_cast<int>(i.type.kind)] += i.type.size;  // room for constants
+      for (const auto& i : inst.inputs) c[static_cast<int>(i.type.kind)] += i.type.size;
     }
-    g_.reals_ = std::make_unique<double[]>(n[0] + 1);
-    g_.ints_ = std::make_unique<std::int64_t[]>(n[1] + 1);
-    g_.bools_ = std::make_unique<bool[]>(n[2] + 1);
+    const std::size_t spare[3] = {Graph::kSpareReals, Graph::kSpareOther, Graph::kSpareOther};
+    g_.reals_ = std::make_unique<double[]>(n[0] + spare[0] + c[0] + 1);
+    g_.ints_ = std::make_unique<std::int64_t[]>(n[1] + spare[1] + c[1] + 1);
+    g_.bools_ = std::make_unique<bool[]>(n[2] + spare[2] + c[2] + 1);
     std::size_t used[3] = {0, 0, 0};
     for (auto& inst : g_.blocks_) {
       if (!inst.block) continue;
@@ -152,10 +174,12 @@ class GraphBuilder {
         attach_output(o);
       }
     }
-    g_.real_outputs_ = used[0];
-    next_const_[0] = used[0];
-    next_const_[1] = used[1];
-    next_const_[2] = used[2];
+    for (int k = 0; k < 3; ++k) {
+      g_.spare_next_[k] = used[k];
+      g_.spare_end_[k] = used[k] + spare[k];
+      next_const_[k] = used[k] + spare[k];
+    }
+    g_.real_outputs_ = used[0] + spare[0];
     return true;
   }
 
@@ -168,6 +192,11 @@ class GraphBuilder {
   }
 
   void attach_input(PortInfo& in, Kind kind, std::size_t slot) {
+    switch (kind) {
+      case Kind::real: in.bound = &g_.reals_[slot]; break;
+      case Kind::integer: in.bound = &g_.ints_[slot]; break;
+      case Kind::boolean: in.bound = &g_.bools_[slot]; break;
+    }
     switch (kind) {
       case Kind::real: static_cast<Input<double>*>(in.port)->attach(&g_.reals_[slot], in.type.size); break;
       case Kind::integer: static_cast<Input<std::int64_t>*>(in.port)->attach(&g_.ints_[slot], in.type.size); break;
@@ -294,7 +323,7 @@ std::unique_ptr<Graph> Graph::build(GraphSpec spec, Diagnostics& diags) {
   g->spec_ = std::move(spec);
   GraphBuilder b(*g, diags);
   if (!b.run(loader) || !diags.empty()) return nullptr;
-  g->libs_ = std::move(loader.loaded());
+  for (auto& [name, lib] : loader.loaded()) g->libs_.emplace(name, std::move(lib));
   return g;
 }
 

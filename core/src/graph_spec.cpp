@@ -217,6 +217,41 @@ void read_realtime(const YNode& n, GraphSpec& g, Diagnostics& diags) {
   int_key("cpu", -1, 1023, g.realtime.cpu);
 }
 
+void read_swaps(const YNode& n, GraphSpec& g, Diagnostics& diags) {
+  if (!n.is_seq()) {
+    diags.error(n.loc, "'swaps' expects a list of {at, block, type, params, library}");
+    return;
+  }
+  for (const auto& e : n.seq) {
+    if (!e.is_map()) {
+      diags.error(e.loc, "a swap is a map {at: 10s, block: NAME, type: LIB.TYPE, params: {...}}");
+      continue;
+    }
+    check_keys(e, {"at", "block", "type", "params", "library"}, "a swap", diags);
+    SwapSpec s;
+    s.loc = e.loc;
+    const YNode* at = e.find("at");
+    const YNode* block = e.find("block");
+    if (at == nullptr) diags.error(e.loc, "a swap needs 'at: TIME' (e.g. 10s)");
+    else if (auto ns = duration_value(*at, "at", diags)) {
+      if (*ns % g.tick_ns != 0 || *ns < 0) diags.error(at->loc, "swap time must be a non-negative whole multiple of the tick");
+      s.at_ns = *ns;
+    }
+    if (block == nullptr || !block->is_scalar()) diags.error(block ? block->loc : e.loc, "a swap needs 'block: NAME'");
+    else s.block = block->scalar;
+    if (const YNode* t = e.find("type")) s.type = t->scalar;
+    if (const YNode* p = e.find("params")) {
+      if (!p->is_map()) diags.error(p->loc, "swap 'params' expects a map");
+      else s.params = *p;
+    }
+    if (const YNode* l = e.find("library")) {
+      fs::path p(l->scalar);
+      s.library = p.is_relative() && !g.dir.empty() ? (fs::path(g.dir) / p).string() : p.string();
+    }
+    g.swaps.push_back(std::move(s));
+  }
+}
+
 GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostics& diags) {
   for (const auto& s : opts.sets) apply_set(root, s, diags);
   if (!root.is_map()) {
@@ -224,13 +259,14 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
     g.root = std::move(root);
     return g;
   }
-  check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include", "on_nan", "realtime"},
+  check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include", "on_nan", "realtime", "swaps"},
              "the graph", diags);
   if (const YNode* n = root.find("on_nan")) {
     if (n->is_scalar() && (n->scalar == "fault" || n->scalar == "ignore")) g.nan_is_fault = n->scalar == "fault";
     else diags.error(n->loc, "'on_nan' expects fault or ignore");
   }
   if (const YNode* r = root.find("realtime")) read_realtime(*r, g, diags);
+  if (const YNode* sw = root.find("swaps")) read_swaps(*sw, g, diags);
   if (const YNode* t = root.find("tick")) {
     g.tick_loc = t->loc;
     if (auto ns = duration_value(*t, "tick", diags)) {

@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
 
+#include "pneuma/core/swap.hpp"
 #include "pneuma/core/units.hpp"
 #include "runner_detail.hpp"
 
@@ -156,6 +158,14 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
     }
   }
   g.deactivate();
+  for (const auto& [tick, plan] : g.applied_swaps()) {
+    const bool refused = plan->refused.load();
+    r.events.push_back({tick, refused ? "swap-refused" : "swap", g.blocks()[plan->block_index].name,
+                        (refused ? "refused while a safety trip was active: " : "") + std::string("from ") +
+                            (refused ? plan->to.empty() ? "?" : g.blocks()[plan->block_index].type : plan->from) +
+                            " to " + plan->to});
+  }
+  std::stable_sort(r.events.begin(), r.events.end(), [](const Event& a, const Event& b) { return a.tick < b.tick; });
   if (logger) {
     logger->stop();
     r.rows = logger->written();

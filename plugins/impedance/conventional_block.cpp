@@ -36,17 +36,29 @@ class ConventionalBlock final : public Block {
     } catch (const std::invalid_argument& e) {
       c.error(e.what());
     }
-    c.state("element", {model_.element().state().data(), 2}, "linear element state [M Δẋ', M Δx'] (or [0, Δx'])");
+    c.state("conv_element", {model_.element().state().data(), 2}, "linear element state [M Δẋ', M Δx'] (or [0, Δx'])");
+    c.state("dx_m", {&dx_m_, 1}, "Δx' of the last tick (m): what a swap hands over");
   }
-  void activate() override { model_.reset(); }
+  void activate() override {
+    model_.reset();
+    dx_m_ = 0.0;
+  }
   void step(const Tick&) override {
     const int a = ports_.axis;
-    ports_.write(model_.step(ports_.x_p[a], ports_.x[a], *ports_.force, *ports_.force_ref, *ports_.contact));
+    const StepResult r = model_.step(ports_.x_p[a], ports_.x[a], *ports_.force, *ports_.force_ref, *ports_.contact);
+    dx_m_ = r.dx;
+    ports_.write(r);
+  }
+  /// Bumpless from another impedance controller: start the element at rest at its Δx'.
+  void handover(const Block& from) override {
+    if (from.state("conv_element").size() == 2) return;  // same type: copied by name
+    if (const auto dx = from.state("dx_m"); dx.size() == 1) model_.start_from(dx[0]);
   }
 
  private:
   ImpedancePorts ports_;
   ConventionalImpedance model_;
+  double dx_m_ = 0.0;
 };
 
 }  // namespace

@@ -22,6 +22,12 @@ class ConventionalImpedance {
 
   StepResult step(double x_p, double x, double force, double force_ref, bool contact) noexcept;
   void reset() noexcept { element_.reset(); }
+  /// At rest at Δx' = dx_m (m) (a swap from another controller).
+  void start_from(double dx_m) noexcept {
+    const double d = dx_m * s_.length_scale;
+    if (element_.order() == ElementOrder::second_order) element_.state() << 0.0, element_.m() * d;
+    else if (element_.order() == ElementOrder::first_order) element_.state() << 0.0, d;
+  }
 
   const LinearElement& element() const noexcept { return element_; }
   LinearElement& element() noexcept { return element_; }

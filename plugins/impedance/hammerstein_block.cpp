@@ -66,18 +66,31 @@ class HammersteinBlock final : public Block {
     c.state("element", {model_.element().state().data(), 2}, "x_st = [M'Δẋ', M'Δx'] (length_unit)");
     c.state("alpha", {model_.alpha().data(), 4}, "[α4, α3, α2, α1]");
     c.state("dx_prev", {&model_.dx_prev(), 1}, "Δx'(k−1) (length_unit)");
+    c.state("dx_m", {&dx_m_, 1}, "Δx' of the last tick (m): what a swap hands over");
   }
-  void activate() override { model_.reset(); }
+  void activate() override {
+    model_.reset();
+    dx_m_ = 0.0;
+  }
   void step(const Tick&) override {
     const int a = ports_.axis;
-    ports_.write(model_.step(ports_.x_p[a], ports_.x[a], *ports_.force, *ports_.force_ref, *ports_.contact));
+    const StepResult r = model_.step(ports_.x_p[a], ports_.x[a], *ports_.force, *ports_.force_ref, *ports_.contact);
+    dx_m_ = r.dx;
+    ports_.write(r);
     for (int i = 0; i < 4; ++i) alpha_[i] = model_.alpha()[i];
+  }
+  /// Bumpless from the conventional controller (DESIGN: HA starts from its Δx' and x_r,
+  /// α = α0, the conventional model): the element starts at rest at that Δx'.
+  void handover(const Block& from) override {
+    if (from.state("alpha").size() == 4) return;  // another HA: copied by name
+    if (const auto dx = from.state("dx_m"); dx.size() == 1) model_.start_from(dx[0]);
   }
 
  private:
   ImpedancePorts ports_;
   Output<double> alpha_;
   HammersteinImpedance model_;
+  double dx_m_ = 0.0;
 };
 
 }  // namespace

@@ -24,6 +24,12 @@ HammersteinImpedance::HammersteinImpedance(const HammersteinSettings& s, double 
   alpha_ = s.alpha0;
 }
 
+void HammersteinImpedance::start_from(double dx_m) noexcept {
+  const double d = dx_m * s_.base.length_scale;
+  element_.state() << 0.0, m_ * d;
+  dx_prev_ = d;
+}
+
 void HammersteinImpedance::reset() noexcept {
   element_.reset();
   alpha_ = s_.alpha0;

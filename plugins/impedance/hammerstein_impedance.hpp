@@ -47,6 +47,8 @@ class HammersteinImpedance {
   LinearElement& element() noexcept { return element_; }
   const Eigen::Matrix2d& p() const noexcept { return p_; }
   double dx_prev() const noexcept { return dx_prev_; }
+  /// At rest at Δx' = dx_m (m): x_st = [0, M'Δx'] (a swap from another controller).
+  void start_from(double dx_m) noexcept;
   double& dx_prev() noexcept { return dx_prev_; }
   const HammersteinSettings& settings() const noexcept { return s_; }
 

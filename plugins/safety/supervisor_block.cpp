@@ -81,6 +81,8 @@ class SupervisorBlock final : public Block {
   void on_fault(const char*) noexcept override {
     for (int i = 0; i < 8; ++i) valves_out_[i] = safe_[i];
   }
+  /// While latched, the graph refuses hot-swaps.
+  bool tripped() const noexcept override { return sup_.tripped(); }
 
  private:
   Supervisor sup_;

@@ -1,5 +1,15 @@
 add_executable(pneuma main.cpp commands.cpp)
 target_link_libraries(pneuma PRIVATE pneuma_core Boost::program_options)
+# Commands that live in their own libraries: cmd_reproduce (tools/reproduce) and
+# cmd_identify (identification/), linked when they are part of the build.
+if(TARGET pneuma_reproduce)
+  target_link_libraries(pneuma PRIVATE pneuma_reproduce)
+  target_compile_definitions(pneuma PRIVATE PNEUMA_HAVE_REPRODUCE)
+endif()
+if(TARGET pneuma_identify)
+  target_link_libraries(pneuma PRIVATE pneuma_identify)
+  target_compile_definitions(pneuma PRIVATE PNEUMA_HAVE_IDENTIFY)
+endif()
 get_property(plugins GLOBAL PROPERTY PNEUMA_PLUGINS)
 if(plugins)
   add_dependencies(pneuma ${plugins})

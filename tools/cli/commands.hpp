@@ -13,5 +13,7 @@ int cmd_run(const Args& args);
 int cmd_check(const Args& args);
 int cmd_blocks(const Args& args);
 int cmd_graph(const Args& args);
+int cmd_reproduce(const Args& args);  ///< tools/reproduce
+int cmd_identify(const Args& args);   ///< identification/
 
 }  // namespace pneuma::cli

@@ -13,6 +13,12 @@ const char* kUsage =
     "  check GRAPH    validate a graph file; errors as FILE:LINE:COL: error: ...\n"
     "  blocks [TYPE]  list block types with ports, units, parameters, defaults, ranges\n"
     "  graph GRAPH    print the wired graph as Graphviz DOT, with the schedule order\n"
+#ifdef PNEUMA_HAVE_REPRODUCE
+    "  reproduce      run the paper's cases, write figures, metrics.csv and REPORT.md\n"
+#endif
+#ifdef PNEUMA_HAVE_IDENTIFY
+    "  identify       fit environment and Hammerstein models to logs (Ceres)\n"
+#endif
     "\n"
     "exit codes: 0 ok, 1 runtime or validation error, 2 usage error\n";
 
@@ -38,6 +44,12 @@ int main(int argc, char** argv) {
     if (cmd == "check") return pneuma::cli::cmd_check(args);
     if (cmd == "blocks") return pneuma::cli::cmd_blocks(args);
     if (cmd == "graph") return pneuma::cli::cmd_graph(args);
+#ifdef PNEUMA_HAVE_REPRODUCE
+    if (cmd == "reproduce") return pneuma::cli::cmd_reproduce(args);
+#endif
+#ifdef PNEUMA_HAVE_IDENTIFY
+    if (cmd == "identify") return pneuma::cli::cmd_identify(args);
+#endif
   } catch (const std::exception& e) {
     std::cerr << "pneuma " << cmd << ": error: " << e.what() << "\n";
     return 1;

@@ -159,9 +159,12 @@ class Block {
   virtual void deactivate() {}
   /// The graph is going to its safe state: actuator blocks set safe outputs now.
   virtual void on_fault(const char* reason) noexcept { (void)reason; }
-  /// Hot-swap: called on the new instance, off the real-time thread, after the state
-  /// entries with the same names and sizes have been copied from `from`.
+  /// Hot-swap: called on the new instance at the tick boundary of the swap (between two
+  /// ticks, on the stepping thread: arithmetic only), after the state entries with the
+  /// same names and sizes have been copied from `from`. `from` is still intact.
   virtual void handover(const Block& from) { (void)from; }
+  /// A latched safety trip is active: the graph refuses swaps until it is reset.
+  virtual bool tripped() const noexcept { return false; }
 
   /// A named state entry declared in configure, or an empty span.
   std::span<const double> state(std::string_view name) const;

@@ -14,6 +14,7 @@
 #include "pneuma/core/diagnostics.hpp"
 #include "pneuma/core/graph_spec.hpp"
 #include "pneuma/core/plugin_loader.hpp"
+#include "pneuma/core/yaml_tree.hpp"
 
 namespace pneuma {
 
@@ -33,6 +34,7 @@ struct PortInfo {
   std::string source;  ///< as written: "blk.port", "blk.port[2]" or a constant
   Location loc;
   int src_block = -1, src_port = -1, src_elem = -1;  ///< -1 block: constant
+  const void* bound = nullptr;                       ///< the arena slot the input reads
 };
 
 struct BlockInstance {
@@ -46,6 +48,7 @@ struct BlockInstance {
   bool uses_update = false;
   bool drives_actuators = false;
   int order = -1;  ///< position in the schedule
+  YNode param_values;  ///< as configured (a same-type swap merges its changes over these)
 };
 
 /// A typed view onto one logged signal (element `elem` of an output port).
@@ -63,8 +66,11 @@ struct SignalRef {
   }
 };
 
+struct SwapPlan;
+
 class Graph {
  public:
+  static constexpr std::size_t kSpareReals = 256, kSpareOther = 64;
   ~Graph();
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
@@ -79,6 +85,7 @@ class Graph {
   void activate();
   /// One tick; may throw what a block throws (the runner turns it into a fault).
   void tick() {
+    if (n_ == next_scheduled_tick_) apply_scheduled();
     const Tick tk{n_, static_cast<double>(n_ * tick_ns_) / 1e9};  // one rounding: exact where representable
     for (Exec& e : exec_) {
       current_ = &e;
@@ -96,6 +103,22 @@ class Graph {
     }
     ++n_;
   }
+  /// Prepares a swap off the real-time thread: loads the library (a copy of `library`
+  /// under a unique name when given), configures and activates the new instance, checks
+  /// its ports against the running block. Null with the reason in `diags` on failure.
+  std::unique_ptr<SwapPlan> prepare_swap(const std::string& block, const std::string& type, const YNode& params,
+                                         const std::string& library, const Location& where, Diagnostics& diags);
+  /// At a tick boundary, on the stepping thread: state handover and pointer exchange.
+  /// Allocates nothing. False (and nothing changed) while a block reports a safety trip.
+  bool commit_swap(SwapPlan& plan) noexcept;
+  /// Off the real-time thread after commit: the old instance is destroyed and libraries
+  /// no block uses any more are unloaded.
+  void retire(std::unique_ptr<SwapPlan> plan);
+  /// The scheduled swaps applied so far: (tick, plan).
+  const std::vector<std::pair<std::int64_t, const SwapPlan*>>& applied_swaps() const { return applied_; }
+  /// The block whose tripped() is true, or nullptr.
+  const BlockInstance* tripped_block() const noexcept;
+
   /// tick() with the execution time of each block (schedule order) in ns[k], 0 when not due.
   void tick_timed(std::int64_t* ns);
   /// Real-time skip: advance time by k ticks without running them; rate groups keep
@@ -136,6 +159,7 @@ class Graph {
 
  private:
   Graph() = default;
+  void apply_scheduled() noexcept;
   struct Exec {
     Block* block;
     std::int64_t period;
@@ -147,7 +171,14 @@ class Graph {
   std::map<std::string, std::unique_ptr<PluginLibrary>> libs_;  // outlives the blocks
   GraphSpec spec_;
   std::unique_ptr<double[]> reals_;
-  std::size_t real_outputs_ = 0;  // reals_[0, real_outputs_) are outputs, then constants
+  std::size_t real_outputs_ = 0;  // reals_[0, real_outputs_): outputs and spare, then constants
+  std::size_t spare_next_[3] = {0, 0, 0}, spare_end_[3] = {0, 0, 0};
+  std::vector<std::unique_ptr<Block>> retired_;         // swapped-out instances, destroyed later
+  std::vector<std::unique_ptr<SwapPlan>> scheduled_;    // prepared at load, by tick
+  std::size_t next_scheduled_ = 0;
+  std::int64_t next_scheduled_tick_ = -1;
+  std::vector<std::pair<std::int64_t, const SwapPlan*>> applied_;  // reserved at load
+  friend class SwapBuilder;
   std::unique_ptr<std::int64_t[]> ints_;
   std::unique_ptr<bool[]> bools_;
   std::vector<BlockInstance> blocks_;

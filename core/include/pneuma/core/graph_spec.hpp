@@ -45,6 +45,14 @@ struct RealtimeSpec {
   Location loc;
 };
 
+/// One entry of the `swaps:` section: at a time, replace a block.
+struct SwapSpec {
+  std::int64_t at_ns = 0;
+  std::string block, type, library;  ///< type empty = same type (a parameter change)
+  YNode params;
+  Location loc;
+};
+
 struct GraphSpec {
   std::string file;  ///< path as given ("<string>" for text)
   std::string dir;   ///< folder that relative paths are resolved against
@@ -58,6 +66,7 @@ struct GraphSpec {
   LogSpec log;
   bool nan_is_fault = true;  ///< `on_nan: fault | ignore`
   RealtimeSpec realtime;
+  std::vector<SwapSpec> swaps;
   YNode root;  ///< the merged document (for later sections such as swaps)
 };
 

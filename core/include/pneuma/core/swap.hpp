@@ -1,0 +1,33 @@
+// Hot-swap: one block replaced by a new instance between two ticks.
+//
+//   prepare (off the real-time thread): load the library (a rebuilt one from a copy with
+//     a unique file name, never the loaded file), configure and activate the new
+//     instance, bind it to the very arena slots of the block it replaces, and refuse it,
+//     naming the mismatch, when its ports or its feedthrough do not fit the graph;
+//   commit (at a tick boundary, allocation-free): copy the state entries with the same
+//     names and sizes, call the new block's handover(old), exchange the pointer;
+//   retire (off the real-time thread): destroy the old instance, unload libraries that
+//     nothing uses any more.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "pneuma/core/graph.hpp"
+
+namespace pneuma {
+
+struct SwapPlan {
+  std::size_t block_index = 0;             ///< in Graph::blocks()
+  std::unique_ptr<PluginLibrary> library;  ///< loaded for this swap (declared first: outlives `incoming`)
+  BlockInstance incoming;                  ///< the new instance; after commit, the old one
+  std::string from, to;                    ///< "impedance.conventional (impedance 1.0.0)"
+  std::int64_t at_tick = -1;               ///< scheduled swaps
+  std::atomic<std::int64_t> committed_tick{-1};
+  std::atomic<bool> refused{false};
+  Location loc;
+};
+
+}  // namespace pneuma

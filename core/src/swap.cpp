@@ -1,0 +1,253 @@
+#include "pneuma/core/swap.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+
+#include "build_detail.hpp"
+#include "schedule.hpp"
+
+namespace pneuma {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<int> g_copy_counter{0};
+
+std::string describe(const BlockInstance& b) {
+  return b.type + (b.library ? " (" + b.library->name() + " " + b.library->version() + ")" : "");
+}
+
+// A rebuilt library is loaded from a copy under a name of its own: the dynamic loader
+// identifies libraries by path, and a loaded file must never be overwritten.
+std::unique_ptr<PluginLibrary> load_copy(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw std::runtime_error("library file '" + path + "' does not exist");
+  const fs::path copy = fs::temp_directory_path() / ("pneuma-" + std::to_string(::getpid()) + "-" +
+                                                     std::to_string(g_copy_counter++) + "-" +
+                                                     fs::path(path).filename().string());
+  fs::copy_file(path, copy, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw std::runtime_error("cannot copy '" + path + "' to '" + copy.string() + "': " + ec.message());
+  std::unique_ptr<PluginLibrary> lib;
+  try {
+    lib = PluginLibrary::load(copy.string());
+  } catch (...) {
+    fs::remove(copy, ec);
+    throw;
+  }
+  fs::remove(copy, ec);  // the mapping stays; nothing is left behind in /tmp
+  return lib;
+}
+
+}  // namespace
+
+const BlockInstance* Graph::tripped_block() const noexcept {
+  for (const auto& b : blocks_)
+    if (b.block && b.block->tripped()) return &b;
+  return nullptr;
+}
+
+std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const std::string& type_in,
+                                              const YNode& params, const std::string& library, const Location& where,
+                                              Diagnostics& diags) {
+  auto it = std::find_if(blocks_.begin(), blocks_.end(), [&](const BlockInstance& b) { return b.name == block; });
+  if (it == blocks_.end()) {
+    std::string names;
+    for (const auto& b : blocks_) names += (names.empty() ? "" : ", ") + b.name;
+    diags.error(where, "swap: no block named '" + block + "'; blocks: " + names);
+    return nullptr;
+  }
+  auto plan = std::make_unique<SwapPlan>();
+  plan->loc = where;
+  plan->block_index = static_cast<std::size_t>(it - blocks_.begin());
+  // a scheduled swap that follows another on the same block is checked against that one
+  const BlockInstance* current = &*it;
+  for (const auto& s : scheduled_)
+    if (s->block_index == plan->block_index) current = &s->incoming;
+  const std::string type = type_in.empty() ? current->type : type_in;
+  const std::string who = "swap of '" + block + "' to " + type;
+  const auto dot = type.find('.');
+  if (dot == std::string::npos) {
+    diags.error(where, who + ": type must be LIBRARY.TYPE");
+    return nullptr;
+  }
+  const std::string lib_name = type.substr(0, dot), tname = type.substr(dot + 1);
+  PluginLibrary* lib = nullptr;
+  try {
+    if (!library.empty()) {
+      plan->library = load_copy(library);
+      if (plan->library->name() != lib_name) {
+        diags.error(where, who + ": '" + library + "' is library '" + plan->library->name() + "', not '" + lib_name + "'");
+        return nullptr;
+      }
+      lib = plan->library.get();
+    } else if (auto l = libs_.find(lib_name); l != libs_.end()) {
+      lib = l->second.get();
+    } else {
+      PluginLoader loader(spec_.plugin_paths);
+      PluginLibrary& got = loader.get(lib_name);
+      lib = &got;
+      plan->library = std::move(loader.loaded().begin()->second);
+    }
+  } catch (const std::exception& e) {
+    diags.error(where, who + ": " + e.what());
+    return nullptr;
+  }
+  const BlockType* bt = lib->find(tname);
+  if (bt == nullptr) {
+    std::string known;
+    for (const auto& t : lib->types()) known += (known.empty() ? "" : ", ") + lib_name + "." + t.name;
+    diags.error(where, who + ": library '" + lib_name + "' has no type '" + tname + "'; types: " + known);
+    return nullptr;
+  }
+  BlockInstance& in = plan->incoming;
+  in.name = current->name;
+  in.type = type;
+  in.loc = current->loc;
+  in.type_loc = where;
+  in.library = lib;
+  in.period_ticks = current->period_ticks;
+  in.offset_ticks = current->offset_ticks;
+  in.order = current->order;
+  in.param_values = current->type == type ? current->param_values : YNode{};
+  if (params.is_map()) {
+    if (!in.param_values.is_map()) in.param_values = params;
+    else merge_into(in.param_values, params);
+  }
+  const std::size_t before = diags.size();
+  if (!detail::configure_instance(in, *bt, in.param_values, diags, spec_.seed, spec_.tick_ns, &fault_)) {
+    if (diags.size() == before) diags.error(where, who + ": configure failed");
+    return nullptr;
+  }
+  // ports: every input of the new block must exist in the old one with the same type,
+  // every output of the old one must exist in the new one with the same type
+  auto refuse = [&](const std::string& why) {
+    diags.error(where, who + " refused: " + why);
+    return nullptr;
+  };
+  for (auto& p : in.inputs) {
+    auto o = std::find_if(current->inputs.begin(), current->inputs.end(), [&](const PortInfo& q) { return q.name == p.name; });
+    if (o == current->inputs.end()) return refuse("input '" + p.name + "' (" + to_string(p.type) + ") is not connected in the graph");
+    if (!(o->type == p.type))
+      return refuse("input '" + p.name + "' is " + to_string(p.type) + " in the new block, " + to_string(o->type) + " in the graph");
+    p.source = o->source;
+    p.loc = o->loc;
+    p.src_block = o->src_block;
+    p.src_port = o->src_port;
+    p.src_elem = o->src_elem;
+    p.bound = o->bound;
+    switch (p.type.kind) {
+      case Kind::real: static_cast<Input<double>*>(p.port)->attach(static_cast<const double*>(p.bound), p.type.size); break;
+      case Kind::integer:
+        static_cast<Input<std::int64_t>*>(p.port)->attach(static_cast<const std::int64_t*>(p.bound), p.type.size);
+        break;
+      case Kind::boolean: static_cast<Input<bool>*>(p.port)->attach(static_cast<const bool*>(p.bound), p.type.size); break;
+    }
+  }
+  for (const auto& o : current->outputs) {
+    auto n = std::find_if(in.outputs.begin(), in.outputs.end(), [&](const PortInfo& q) { return q.name == o.name; });
+    if (n == in.outputs.end()) return refuse("output '" + o.name + "' (" + to_string(o.type) + ") of '" + block + "' is missing");
+    if (!(n->type == o.type))
+      return refuse("output '" + o.name + "' is " + to_string(n->type) + " in the new block, " + to_string(o.type) + " in the graph");
+  }
+  for (auto& p : in.outputs) {
+    auto o = std::find_if(current->outputs.begin(), current->outputs.end(), [&](const PortInfo& q) { return q.name == p.name; });
+    const auto k = static_cast<int>(p.type.kind);
+    if (o != current->outputs.end()) {
+      p.slot = o->slot;
+    } else {
+      if (spare_next_[k] + p.type.size > spare_end_[k])
+        return refuse("no room for its extra output '" + p.name + "' (the graph keeps " +
+                      std::to_string(k == 0 ? kSpareReals : kSpareOther) + " spare elements)");
+      p.slot = spare_next_[k];
+      spare_next_[k] += p.type.size;
+    }
+    switch (p.type.kind) {
+      case Kind::real: static_cast<Output<double>*>(p.port)->attach(&reals_[p.slot], p.type.size); break;
+      case Kind::integer: static_cast<Output<std::int64_t>*>(p.port)->attach(&ints_[p.slot], p.type.size); break;
+      case Kind::boolean: static_cast<Output<bool>*>(p.port)->attach(&bools_[p.slot], p.type.size); break;
+    }
+  }
+  // the schedule stays: what the new block reads in step() must already run before it
+  for (std::size_t i = 0; i < in.inputs.size(); ++i) {
+    const auto& p = in.inputs[i];
+    if (p.src_block < 0 || !detail::read_in_step(in, i)) continue;
+    const auto& src = blocks_[static_cast<std::size_t>(p.src_block)];
+    if (src.order >= in.order)
+      return refuse("it reads input '" + p.name + "' within the tick, but its source '" + src.name +
+                    "' runs after it (a feedback path through a delaying block); the schedule would change");
+  }
+  if (in.uses_update != current->uses_update) {
+    // update() is called from the precomputed list; a change would need a new list
+    return refuse(std::string("the new block ") + (in.uses_update ? "uses" : "does not use") +
+                  " update(), the old one " + (current->uses_update ? "does" : "does not"));
+  }
+  in.drives_actuators = current->drives_actuators || in.drives_actuators;
+  plan->from = describe(*current);
+  plan->to = describe(in);
+  in.block->activate();
+  return plan;
+}
+
+bool Graph::commit_swap(SwapPlan& plan) noexcept {
+  if (tripped_block() != nullptr) {
+    plan.refused.store(true, std::memory_order_release);
+    return false;
+  }
+  BlockInstance& cur = blocks_[plan.block_index];
+  Block& from = *cur.block;
+  Block& to = *plan.incoming.block;
+  for (auto& dst : to.state_entries())
+    for (const auto& src : from.state_entries())
+      if (src.name == dst.name && src.values.size() == dst.values.size()) {
+        std::copy(src.values.begin(), src.values.end(), dst.values.begin());
+        break;
+      }
+  try {
+    to.handover(from);
+  } catch (...) {
+    plan.refused.store(true, std::memory_order_release);
+    return false;
+  }
+  exec_[static_cast<std::size_t>(cur.order)].block = &to;
+  std::swap(cur, plan.incoming);  // moves only: no allocation
+  plan.committed_tick.store(n_, std::memory_order_release);
+  return true;
+}
+
+void Graph::apply_scheduled() noexcept {
+  while (next_scheduled_ < scheduled_.size() && scheduled_[next_scheduled_]->at_tick == n_) {
+    SwapPlan& p = *scheduled_[next_scheduled_];
+    commit_swap(p);
+    if (applied_.size() < applied_.capacity()) applied_.emplace_back(n_, &p);
+    ++next_scheduled_;
+  }
+  next_scheduled_tick_ = next_scheduled_ < scheduled_.size() ? scheduled_[next_scheduled_]->at_tick : -1;
+}
+
+void Graph::retire(std::unique_ptr<SwapPlan> plan) {
+  if (!plan) return;
+  if (plan->committed_tick.load() >= 0) {
+    if (plan->incoming.block) plan->incoming.block->deactivate();
+    plan->incoming.block.reset();  // the old instance
+  } else {
+    plan->incoming.block.reset();  // never ran
+  }
+  if (plan->library) {
+    const bool used = std::any_of(blocks_.begin(), blocks_.end(),
+                                  [&](const BlockInstance& b) { return b.library == plan->library.get(); });
+    if (used) libs_.emplace(plan->library->path() + "#" + std::to_string(g_copy_counter++), std::move(plan->library));
+  }
+  plan.reset();
+  for (auto it = libs_.begin(); it != libs_.end();) {
+    PluginLibrary* l = it->second.get();
+    bool used = std::any_of(blocks_.begin(), blocks_.end(), [&](const BlockInstance& b) { return b.library == l; });
+    for (const auto& s : scheduled_) used = used || s->incoming.library == l;
+    it = used ? std::next(it) : libs_.erase(it);
+  }
+}
+
+}  // namespace pneuma

@@ -1,0 +1,184 @@
+// Scheduled hot-swaps: state handed over, no missed tick, bumpless controller change,
+// incompatible swaps refused, a rebuilt library really running, refusal during a trip.
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "graph_fixture.hpp"
+#include "pneuma/core/swap.hpp"
+
+namespace fs = std::filesystem;
+using namespace pneuma;
+
+namespace {
+
+const std::string kV1 = std::string(PNEUMA_SWAP_PLUGIN_DIR) + "/v1";
+const std::string kV2 = std::string(PNEUMA_SWAP_PLUGIN_DIR) + "/v2";
+
+void expect_every_tick(const pneuma::testing::Run& run, double tick_s) {
+  for (std::size_t i = 1; i < run.t.size(); ++i)
+    ASSERT_NEAR(run.t[i] - run.t[i - 1], tick_s, 1e-12) << "missed tick after t = " << run.t[i - 1];
+}
+
+TEST(Swap, SameTypeWithNewParamsKeepsTheStateAndEveryTick) {
+  auto run = pneuma::testing::run_yaml(R"(
+tick: 1ms
+blocks:
+  u: {type: basic.step, params: {final: 1}}
+  f: {type: basic.lowpass, params: {tau: 10ms}, inputs: {u: u.y}}
+swaps:
+  - {at: 50ms, block: f, params: {tau: 100ms}}
+)",
+                                       0.1);
+  ASSERT_EQ(run.t.size(), 100u);
+  expect_every_tick(run, 1e-3);
+  const auto& y = run.column("f.y");
+  const double a1 = std::exp(-0.1), a2 = std::exp(-0.01);
+  EXPECT_NEAR(y[50], 1.0 - std::pow(a1, 50), 1e-12);  // the swap tick outputs the handed-over state
+  EXPECT_NEAR(y[51], a2 * y[50] + (1 - a2), 1e-12);   // then the new time constant
+  EXPECT_NEAR(y[99], 1.0 - (1.0 - y[50]) * std::pow(a2, 49), 1e-12);
+  ASSERT_EQ(run.result.events.size(), 1u);
+  EXPECT_EQ(run.result.events[0].kind, "swap");
+  EXPECT_EQ(run.result.events[0].tick, 50);
+  EXPECT_EQ(run.result.events[0].block, "f");
+  EXPECT_NE(run.result.events[0].detail.find("from basic.lowpass (basic 1.0.0) to basic.lowpass"), std::string::npos);
+}
+
+TEST(Swap, ConventionalToHammersteinInContactIsBumpless) {
+  // configs/control/servo_conventional.yaml with a scheduled swap at t = 3 s (in contact from about 0.87 s)
+  const std::string text = R"(
+include: [)" + std::string(PNEUMA_SOURCE_DIR) + R"(/configs/control/servo_conventional.yaml]
+duration: 4s
+swaps:
+  - at: 0.9s
+    block: imp
+    type: impedance.hammerstein
+    params: {mode: working, length_unit: mm, K_d: 10N/mm, C_d: 0.06N*s/mm, M_d: 1e-4N*s^2/mm, gamma_scale: 1e6}
+)";
+  const fs::path file = fs::temp_directory_path() / "pneuma_swap_conv_ha.yaml";
+  std::ofstream(file) << text;
+  auto run = pneuma::testing::run_file(file.string());
+  ASSERT_FALSE(run.result.faulted) << run.result.reason;
+  expect_every_tick(run, 1e-3);
+  const auto& f = run.column("servo.force");
+  const auto& dx = run.column("imp.dx");
+  const std::size_t k = 900;
+  ASSERT_GT(f.size(), k + 500);
+  ASSERT_EQ(run.column("judge.contact")[k], 1.0);  // the swap happens in contact
+  ASSERT_LT(f[k], 2.5);                            // before the force has settled
+  // "no step larger than the controller's normal per-tick change": the largest change of
+  // F and of Δx' in the 20 ticks before the swap, against the ticks around it
+  double f_normal = 0, dx_normal = 0, f_swap = 0, dx_swap = 0;
+  for (std::size_t i = k - 20; i < k; ++i) {
+    f_normal = std::max(f_normal, std::abs(f[i] - f[i - 1]));
+    dx_normal = std::max(dx_normal, std::abs(dx[i] - dx[i - 1]));
+  }
+  for (std::size_t i = k; i < k + 5; ++i) {
+    f_swap = std::max(f_swap, std::abs(f[i] - f[i - 1]));
+    dx_swap = std::max(dx_swap, std::abs(dx[i] - dx[i - 1]));
+  }
+  EXPECT_LE(f_swap, f_normal) << "force step at the swap " << f_swap << " N vs " << f_normal << " N";
+  EXPECT_LE(dx_swap, dx_normal) << "Δx' step at the swap " << dx_swap << " m vs " << dx_normal << " m";
+  EXPECT_NEAR(f[k + 400], 3.0, 0.05);  // and the HA controller holds F_r afterwards
+}
+
+TEST(Swap, IncompatibleBlockIsRefusedNamingTheMismatch) {
+  const auto d = pneuma::testing::check_yaml(R"(
+tick: 1ms
+blocks:
+  u: {type: basic.step}
+  f: {type: basic.lowpass, inputs: {u: u.y}}
+swaps:
+  - {at: 5ms, block: f, type: basic.saturation}
+  - {at: 6ms, block: f, type: basic.constant}
+  - {at: 7ms, block: nosuch, type: basic.gain}
+)");
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0].loc.line, 7);
+  EXPECT_NE(d[0].message.find("swap of 'f' to basic.saturation refused: the new block does not use update()"),
+            std::string::npos) << d[0].message;
+  EXPECT_NE(d[1].message.find("refused: "), std::string::npos) << d[1].message;
+  EXPECT_NE(d[2].message.find("no block named 'nosuch'"), std::string::npos) << d[2].message;
+}
+
+TEST(Swap, GainToSaturationWithAnExtraOutputIsAccepted) {
+  auto run = pneuma::testing::run_yaml(R"(
+tick: 1ms
+blocks:
+  u: {type: basic.ramp, params: {slope: 100}}
+  g: {type: basic.gain, params: {k: 1}, inputs: {u: u.y}}
+swaps:
+  - {at: 10ms, block: g, type: basic.saturation, params: {lower: 0, upper: 0.5}}
+log: {signals: [g.y]}
+)",
+                                       0.02);
+  EXPECT_DOUBLE_EQ(run.column("g.y")[9], 0.9);
+  EXPECT_DOUBLE_EQ(run.column("g.y")[10], 0.5);
+}
+
+std::string scale_graph(const std::string& swap) {
+  return "tick: 1ms\nplugin_paths: [" + kV1 +
+         "]\nblocks:\n  u: {type: basic.constant, params: {value: [1.5]}}\n  s: {type: swapver.scale, inputs: {u: u.y}}\n" +
+         swap;
+}
+
+TEST(Swap, RebuiltLibraryFromAnotherFileReallyRunsTheNewCode) {
+  auto run = pneuma::testing::run_yaml(
+      scale_graph("swaps:\n  - {at: 10ms, block: s, library: " + kV2 + "/pneuma_swapver.so}\n"), 0.02);
+  EXPECT_DOUBLE_EQ(run.column("s.y")[9], 3.0);    // v1: 2·u
+  EXPECT_DOUBLE_EQ(run.column("s.y")[10], 4.5);   // v2: 3·u, the same file name rebuilt
+  EXPECT_DOUBLE_EQ(run.column("s.count")[10], 11.0);  // the state came along
+  ASSERT_EQ(run.result.events.size(), 1u);
+  EXPECT_NE(run.result.events[0].detail.find("from swapver.scale (swapver v2) to swapver.scale (swapver v3)"),
+            std::string::npos) << run.result.events[0].detail;
+}
+
+TEST(Swap, RetiringUnloadsTheOldLibraryAndLeavesNoCopyBehind) {
+  auto g = pneuma::testing::load_yaml(scale_graph(""));
+  g->activate();
+  for (int i = 0; i < 5; ++i) g->tick();
+  Diagnostics d;
+  auto plan = g->prepare_swap("s", "", YNode{}, kV2 + "/pneuma_swapver.so", {}, d);
+  ASSERT_TRUE(plan) << d.str();
+  ASSERT_TRUE(g->commit_swap(*plan));
+  g->retire(std::move(plan));
+  g->tick();
+  void* h = dlopen((kV1 + "/pneuma_swapver.so").c_str(), RTLD_NOW | RTLD_NOLOAD);
+  EXPECT_EQ(h, nullptr) << "v1 is still loaded";
+  if (h) dlclose(h);
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+    EXPECT_EQ(e.path().filename().string().find("pneuma-" + std::to_string(::getpid()) + "-"), std::string::npos)
+        << e.path();
+  std::string why;
+  EXPECT_EQ(*static_cast<const double*>((*g->signals("s.y", why))[0].ptr), 4.5);
+}
+
+TEST(Swap, FailedPrepareLeavesTheRunningBlock) {
+  auto g = pneuma::testing::load_yaml(scale_graph(""));
+  g->activate();
+  g->tick();
+  Diagnostics d;
+  EXPECT_FALSE(g->prepare_swap("s", "", YNode{}, "/nonexistent/pneuma_swapver.so", {}, d));
+  EXPECT_NE(d.str().find("does not exist"), std::string::npos) << d.str();
+  EXPECT_FALSE(g->prepare_swap("s", "swapver.nosuch", YNode{}, "", {}, d));
+  EXPECT_NE(d.str().find("has no type 'nosuch'"), std::string::npos) << d.str();
+  g->tick();
+  std::string why;
+  EXPECT_EQ(*static_cast<const double*>((*g->signals("s.y", why))[0].ptr), 3.0);
+}
+
+TEST(Swap, RefusedDuringASafetyTrip) {
+  auto run = pneuma::testing::run_yaml(
+      scale_graph("  trip: {type: swapver.tripper, params: {at: 5}}\nswaps:\n  - {at: 10ms, block: s, library: " + kV2 +
+                  "/pneuma_swapver.so}\n"),
+      0.02);
+  EXPECT_DOUBLE_EQ(run.column("s.y")[15], 3.0);  // still v1
+  ASSERT_EQ(run.result.events.size(), 1u);
+  EXPECT_EQ(run.result.events[0].kind, "swap-refused");
+  EXPECT_NE(run.result.events[0].detail.find("safety trip"), std::string::npos) << run.result.events[0].detail;
+}
+
+}  // namespace
