@@ -32,6 +32,7 @@ add_library(pneuma_core STATIC
   src/realtime.cpp
   src/describe.cpp
   src/swap.cpp
+  src/control_server.cpp
 )
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_compile_definitions(pneuma_core PUBLIC BOOST_DLL_USE_STD_FS)

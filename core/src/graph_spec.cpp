@@ -259,7 +259,8 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
     g.root = std::move(root);
     return g;
   }
-  check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include", "on_nan", "realtime", "swaps"},
+  check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include", "on_nan", "realtime", "swaps",
+              "control_socket"},
              "the graph", diags);
   if (const YNode* n = root.find("on_nan")) {
     if (n->is_scalar() && (n->scalar == "fault" || n->scalar == "ignore")) g.nan_is_fault = n->scalar == "fault";
@@ -267,6 +268,10 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
   }
   if (const YNode* r = root.find("realtime")) read_realtime(*r, g, diags);
   if (const YNode* sw = root.find("swaps")) read_swaps(*sw, g, diags);
+  if (const YNode* cs = root.find("control_socket")) {
+    if (cs->is_scalar() && !cs->scalar.empty()) g.control_socket = cs->scalar;
+    else diags.error(cs->loc, "'control_socket' expects a path");
+  }
   if (const YNode* t = root.find("tick")) {
     g.tick_loc = t->loc;
     if (auto ns = duration_value(*t, "tick", diags)) {

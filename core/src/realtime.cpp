@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "pneuma/core/control_server.hpp"
 #include "pneuma/core/units.hpp"
 #include "runner_detail.hpp"
 
@@ -98,6 +99,15 @@ void run_paced(Graph& g, const RunOptions& o, TickRunner& tr, RunResult& r) {
       sleep_until(next);
       const std::int64_t wake = now_ns();
       st.wake.record(wake - next);
+      if (o.control) {
+        o.control->on_tick_boundary();
+        o.control->ticks.store(n, std::memory_order_relaxed);
+        o.control->last_wake_ns.store(wake - next, std::memory_order_relaxed);
+        if (wake - next > o.control->max_wake_ns.load(std::memory_order_relaxed))
+          o.control->max_wake_ns.store(wake - next, std::memory_order_relaxed);
+        o.control->overruns.store(st.overruns, std::memory_order_relaxed);
+        o.control->skipped.store(st.skipped, std::memory_order_relaxed);
+      }
       if (spec.max_late_ns > 0 && wake - next > spec.max_late_ns) {
         tr.fail(n, "deadline", "", "tick started " + us(wake - next) + " late, beyond max_late " + us(spec.max_late_ns));
         g.enter_safe_state(r.reason.c_str());

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "pneuma/core/control_server.hpp"
 #include "pneuma/core/swap.hpp"
 #include "pneuma/core/units.hpp"
 #include "runner_detail.hpp"
@@ -133,6 +134,7 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
   }
   const auto t0 = clock::now();
   g.activate();
+  if (o.control) o.control->start();
   detail::TickRunner tr(g, r, logger.get(), g.spec().nan_is_fault);
   if (o.pacing != Pacing::none) {
     detail::run_paced(g, o, tr, r);
@@ -140,6 +142,10 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
     bool drew = false;
     const double total_s = static_cast<double>(o.ticks) * g.tick_s();
     for (std::int64_t n = 0; n < o.ticks; ++n) {
+      if (o.control) {
+        o.control->on_tick_boundary();
+        o.control->ticks.store(n, std::memory_order_relaxed);
+      }
       if (!tr.run_one(n)) break;
       if (o.progress && (n & 1023) == 1023) {
         const double wall = std::chrono::duration<double>(clock::now() - t0).count();
@@ -156,6 +162,10 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
       detail::progress_bar(total_s > 0 ? t / total_s : 1.0, t, total_s, wall > 0 ? t / wall : 0.0);
       std::fputc('\n', stderr);
     }
+  }
+  if (o.control) {
+    o.control->stop();
+    for (auto& e : o.control->events()) r.events.push_back(std::move(e));
   }
   g.deactivate();
   for (const auto& [tick, plan] : g.applied_swaps()) {

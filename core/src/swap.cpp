@@ -44,9 +44,10 @@ std::unique_ptr<PluginLibrary> load_copy(const std::string& path) {
 
 }  // namespace
 
+// Only blocks that drive actuators can hold the graph in a safety trip.
 const BlockInstance* Graph::tripped_block() const noexcept {
   for (const auto& b : blocks_)
-    if (b.block && b.block->tripped()) return &b;
+    if (b.drives_actuators && b.block && b.block->tripped()) return &b;
   return nullptr;
 }
 
@@ -186,6 +187,12 @@ std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const st
                   " update(), the old one " + (current->uses_update ? "does" : "does not"));
   }
   in.drives_actuators = current->drives_actuators || in.drives_actuators;
+  for (auto& dst : in.block->state_entries())
+    for (const auto& src : current->block->state_entries())
+      if (src.name == dst.name && src.values.size() == dst.values.size()) {
+        plan->copies.emplace_back(dst.values, src.values);
+        break;
+      }
   plan->from = describe(*current);
   plan->to = describe(in);
   in.block->activate();
@@ -200,12 +207,7 @@ bool Graph::commit_swap(SwapPlan& plan) noexcept {
   BlockInstance& cur = blocks_[plan.block_index];
   Block& from = *cur.block;
   Block& to = *plan.incoming.block;
-  for (auto& dst : to.state_entries())
-    for (const auto& src : from.state_entries())
-      if (src.name == dst.name && src.values.size() == dst.values.size()) {
-        std::copy(src.values.begin(), src.values.end(), dst.values.begin());
-        break;
-      }
+  for (const auto& [dst, src] : plan.copies) std::copy(src.begin(), src.end(), dst.begin());
   try {
     to.handover(from);
   } catch (...) {

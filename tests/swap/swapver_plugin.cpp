@@ -36,6 +36,7 @@ class Tripper final : public pneuma::Block {
   void configure(pneuma::Config& c) override {
     at_ = c.integer("at", {.def = 0});
     c.output("tripped", out_);
+    c.drives_actuators();
   }
   void step(const pneuma::Tick& tk) override {
     if (tk.n >= at_) tripped_ = true;

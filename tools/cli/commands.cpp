@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "pneuma/core/control_server.hpp"
 #include "pneuma/core/describe.hpp"
 #include "pneuma/core/graph.hpp"
 #include "pneuma/core/runner.hpp"
@@ -82,6 +83,7 @@ int cmd_run(const Args& args) {
       "priority", po::value<int>(), "SCHED_FIFO priority with --realtime (1-99; default: the graph's, 80)")(
       "cpu", po::value<int>(), "pin the real-time thread to this CPU")(
       "stats", po::value<std::string>(), "write timing statistics (JSON) to this file")(
+      "socket", po::value<std::string>(), "control socket for live swap/set/status (overrides control_socket)")(
       "quiet,q", "no progress bar or summary");
   auto p = parse(args, o, "graph", usage);
   if (!p) return 2;
@@ -143,6 +145,13 @@ int cmd_run(const Args& args) {
   }
   if (p->vm.count("cpu")) ro.cpu = p->vm["cpu"].as<int>();
   ro.progress = !quiet && isatty(STDERR_FILENO) && ro.pacing == Pacing::none;
+  const std::string socket = p->vm.count("socket") ? p->vm["socket"].as<std::string>() : g->spec().control_socket;
+  std::unique_ptr<ControlServer> server;
+  if (!socket.empty()) {
+    server = std::make_unique<ControlServer>(*g, socket);
+    ro.control = server.get();
+    if (!quiet) std::cerr << "control socket: " << socket << "\n";
+  }
   install_stop_handlers();
   RunResult r = run_graph(*g, ro);
   std::string events = p->vm.count("events") ? p->vm["events"].as<std::string>() : "";
@@ -174,6 +183,96 @@ int cmd_run(const Args& args) {
     return 1;
   }
   return 0;
+}
+
+namespace {
+
+// Sends one request to a running graph; exit 0 when it answered ok.
+int send(const std::string& socket, const std::string& line) {
+  const std::string answer = control_request(socket, line);
+  const bool ok = answer.rfind("ok", 0) == 0;
+  (ok ? std::cout : std::cerr) << answer << "\n";
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int cmd_swap(const Args& args) {
+  const char* usage =
+      "usage: pneuma swap --socket S BLOCK TYPE [--set K=V]... [--library PATH]\n"
+      "  replace BLOCK of a running graph by a new instance of TYPE (LIB.TYPE), between two ticks";
+  po::options_description o("options");
+  o.add_options()("socket,s", po::value<std::string>(), "control socket of the run")(
+      "block", po::value<std::string>(), "block to replace")("type", po::value<std::string>(), "new LIB.TYPE")(
+      "set", po::value<std::vector<std::string>>()->composing(), "parameter of the new block: K=V (repeatable)")(
+      "library", po::value<std::string>(), "load TYPE from this (rebuilt) library file");
+  Parsed p;
+  o.add_options()("help,h", "show this help");
+  po::positional_options_description pos;
+  pos.add("block", 1).add("type", 1);
+  try {
+    po::store(po::command_line_parser(args).options(o).positional(pos).run(), p.vm);
+    po::notify(p.vm);
+  } catch (const po::error& e) {
+    std::cerr << "pneuma swap: " << e.what() << "\n" << usage << "\n" << o;
+    return 2;
+  }
+  if (p.vm.count("help")) {
+    std::cout << usage << "\n" << o;
+    return 0;
+  }
+  if (!p.vm.count("socket") || !p.vm.count("block") || !p.vm.count("type")) {
+    std::cerr << usage << "\n";
+    return 2;
+  }
+  std::string line = "swap " + p.vm["block"].as<std::string>() + " " + p.vm["type"].as<std::string>();
+  if (p.vm.count("set"))
+    for (const auto& kv : p.vm["set"].as<std::vector<std::string>>()) line += " " + kv;
+  if (p.vm.count("library")) line += " library=" + p.vm["library"].as<std::string>();
+  return send(p.vm["socket"].as<std::string>(), line);
+}
+
+int cmd_set(const Args& args) {
+  const char* usage = "usage: pneuma set --socket S BLOCK.PARAM=VALUE...\n  change parameters of a running block (state kept)";
+  po::options_description o("options");
+  o.add_options()("socket,s", po::value<std::string>(), "control socket of the run")(
+      "assign", po::value<std::vector<std::string>>()->composing(), "BLOCK.PARAM=VALUE");
+  po::positional_options_description pos;
+  pos.add("assign", -1);
+  Parsed p;
+  o.add_options()("help,h", "show this help");
+  try {
+    po::store(po::command_line_parser(args).options(o).positional(pos).run(), p.vm);
+    po::notify(p.vm);
+  } catch (const po::error& e) {
+    std::cerr << "pneuma set: " << e.what() << "\n" << usage << "\n" << o;
+    return 2;
+  }
+  if (p.vm.count("help")) {
+    std::cout << usage << "\n" << o;
+    return 0;
+  }
+  if (!p.vm.count("socket") || !p.vm.count("assign")) {
+    std::cerr << usage << "\n";
+    return 2;
+  }
+  std::string line = "set";
+  for (const auto& a : p.vm["assign"].as<std::vector<std::string>>()) line += " " + a;
+  return send(p.vm["socket"].as<std::string>(), line);
+}
+
+int cmd_status(const Args& args) {
+  const char* usage = "usage: pneuma status --socket S\n  blocks, types, library versions and tick counters of a running graph";
+  po::options_description o("options");
+  o.add_options()("socket,s", po::value<std::string>(), "control socket of the run");
+  auto p = parse(args, o, nullptr, usage);
+  if (!p) return 2;
+  if (p->help) return 0;
+  if (!p->vm.count("socket")) {
+    std::cerr << usage << "\n";
+    return 2;
+  }
+  return send(p->vm["socket"].as<std::string>(), "status");
 }
 
 int cmd_check(const Args& args) {

@@ -13,6 +13,9 @@ int cmd_run(const Args& args);
 int cmd_check(const Args& args);
 int cmd_blocks(const Args& args);
 int cmd_graph(const Args& args);
+int cmd_swap(const Args& args);
+int cmd_set(const Args& args);
+int cmd_status(const Args& args);
 int cmd_reproduce(const Args& args);  ///< tools/reproduce
 int cmd_identify(const Args& args);   ///< identification/
 

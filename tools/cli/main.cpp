@@ -13,6 +13,9 @@ const char* kUsage =
     "  check GRAPH    validate a graph file; errors as FILE:LINE:COL: error: ...\n"
     "  blocks [TYPE]  list block types with ports, units, parameters, defaults, ranges\n"
     "  graph GRAPH    print the wired graph as Graphviz DOT, with the schedule order\n"
+    "  swap BLOCK TYPE --socket S   hot-swap a block of a running graph\n"
+    "  set BLOCK.PARAM=V --socket S change a parameter of a running graph\n"
+    "  status --socket S            blocks, libraries, tick counters of a running graph\n"
 #ifdef PNEUMA_HAVE_REPRODUCE
     "  reproduce      run the paper's cases, write figures, metrics.csv and REPORT.md\n"
 #endif
@@ -44,6 +47,9 @@ int main(int argc, char** argv) {
     if (cmd == "check") return pneuma::cli::cmd_check(args);
     if (cmd == "blocks") return pneuma::cli::cmd_blocks(args);
     if (cmd == "graph") return pneuma::cli::cmd_graph(args);
+    if (cmd == "swap") return pneuma::cli::cmd_swap(args);
+    if (cmd == "set") return pneuma::cli::cmd_set(args);
+    if (cmd == "status") return pneuma::cli::cmd_status(args);
 #ifdef PNEUMA_HAVE_REPRODUCE
     if (cmd == "reproduce") return pneuma::cli::cmd_reproduce(args);
 #endif

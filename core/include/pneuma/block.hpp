@@ -164,6 +164,7 @@ class Block {
   /// same names and sizes have been copied from `from`. `from` is still intact.
   virtual void handover(const Block& from) { (void)from; }
   /// A latched safety trip is active: the graph refuses swaps until it is reset.
+  /// Asked only of blocks that declared drives_actuators().
   virtual bool tripped() const noexcept { return false; }
 
   /// A named state entry declared in configure, or an empty span.

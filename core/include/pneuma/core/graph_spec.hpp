@@ -67,6 +67,7 @@ struct GraphSpec {
   bool nan_is_fault = true;  ///< `on_nan: fault | ignore`
   RealtimeSpec realtime;
   std::vector<SwapSpec> swaps;
+  std::string control_socket;  ///< `control_socket: PATH` (live swaps; --socket overrides)
   YNode root;  ///< the merged document (for later sections such as swaps)
 };
 

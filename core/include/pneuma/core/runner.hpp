@@ -15,6 +15,8 @@
 
 namespace pneuma {
 
+class ControlServer;
+
 enum class Pacing { none, pace, realtime };
 
 struct RunOptions {
@@ -27,6 +29,7 @@ struct RunOptions {
   int priority = 0;   ///< SCHED_FIFO priority with Pacing::realtime; 0 = the graph's
   int cpu = -2;       ///< CPU to pin to; -2 = the graph's, -1 = any
   bool time_blocks = true;  ///< per-block execution time histograms when paced
+  ControlServer* control = nullptr;  ///< live swaps and status (started and stopped by run_graph)
 };
 
 struct Event {

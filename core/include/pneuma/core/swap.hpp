@@ -13,6 +13,8 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <span>
+#include <vector>
 #include <string>
 
 #include "pneuma/core/graph.hpp"
@@ -23,6 +25,8 @@ struct SwapPlan {
   std::size_t block_index = 0;             ///< in Graph::blocks()
   std::unique_ptr<PluginLibrary> library;  ///< loaded for this swap (declared first: outlives `incoming`)
   BlockInstance incoming;                  ///< the new instance; after commit, the old one
+  /// State entries with the same name and size: (new, old), matched at prepare.
+  std::vector<std::pair<std::span<double>, std::span<const double>>> copies;
   std::string from, to;                    ///< "impedance.conventional (impedance 1.0.0)"
   std::int64_t at_tick = -1;               ///< scheduled swaps
   std::atomic<std::int64_t> committed_tick{-1};

@@ -1,0 +1,72 @@
+// The tick in which a hot-swap happens against an ordinary tick of the same graph
+// (configs/control/servo_conventional.yaml), in one process: the swap tick pays the
+// state handover and the pointer exchange; preparing and retiring are off the tick and
+// not timed (they run on the control thread in a live run).
+//   build/bin/bench_swap
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "graph_fixture.hpp"
+#include "pneuma/core/swap.hpp"
+#include "ratio_reporter.hpp"
+
+namespace {
+
+using clk = std::chrono::steady_clock;
+
+std::unique_ptr<pneuma::Graph> servo_graph() {
+  auto g = pneuma::Graph::from_file(std::string(PNEUMA_SOURCE_DIR) + "/configs/control/servo_conventional.yaml",
+                                    pneuma::testing::test_options());
+  g->activate();
+  for (int i = 0; i < 1500; ++i) g->tick();  // in contact
+  return g;
+}
+
+void BM_Tick(benchmark::State& state) {
+  auto g = servo_graph();
+  for (auto _ : state) {
+    const auto t0 = clk::now();
+    g->tick();
+    state.SetIterationTime(std::chrono::duration<double>(clk::now() - t0).count());
+  }
+}
+
+void BM_SwapTick(benchmark::State& state) {
+  auto g = servo_graph();
+  pneuma::Diagnostics d;
+  // the first swap is conventional → HA; then HA → HA with another Γ scale (a live
+  // parameter change); HA → conventional is refused (HA has an extra output, alpha)
+  pneuma::YNode ha;
+  ha.type = pneuma::YNode::Type::map;
+  auto& gs = ha.at_or_insert("gamma_scale", {});
+  gs.type = pneuma::YNode::Type::scalar;
+  bool flip = false;
+  for (auto _ : state) {
+    gs.scalar = flip ? "2e6" : "1e6";
+    auto plan = g->prepare_swap("imp", "impedance.hammerstein", ha, "", {}, d);
+    if (!plan) {
+      state.SkipWithError(d.str().c_str());
+      break;
+    }
+    const auto t0 = clk::now();
+    g->commit_swap(*plan);
+    g->tick();
+    state.SetIterationTime(std::chrono::duration<double>(clk::now() - t0).count());
+    g->retire(std::move(plan));
+    flip = !flip;
+    for (int i = 0; i < 3; ++i) g->tick();  // let the caches see ordinary ticks in between
+  }
+}
+
+BENCHMARK(BM_Tick)->UseManualTime()->Iterations(20000);
+BENCHMARK(BM_SwapTick)->UseManualTime()->Iterations(20000);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  pneuma::bench::RatioReporter rep(std::vector<std::pair<std::string, std::string>>{{"BM_SwapTick", "BM_Tick"}});
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+}
