@@ -1,0 +1,6 @@
+# Paper Fig. 6: F_r = 3 N, fixed environment at (15, 0, 98.87) mm, K_e = 10 N/mm;
+# on the ideal position servo, conventional impedance (K_d = 10 N/mm).
+include: [base/servo.yaml, ctrl/conventional.yaml]
+blocks:
+  imp: {inputs: {force_ref: 3}}
+  servo: {params: {env: paper_fixed}}

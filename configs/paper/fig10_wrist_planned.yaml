@@ -1,0 +1,6 @@
+# Paper Fig. 10: F_r = 0 N, eq. 27 environment (cubic, K_e(t) = 15 sin(πt/10) + 15 N/mm³), fixed;
+# on the pneumatic wrist, conventional impedance (K_d = 10 N/mm), eq. 7 as x_r = x_p − Δx'.
+include: [base/wrist.yaml, ctrl/conventional_planned.yaml]
+blocks:
+  imp: {inputs: {force_ref: 0}}
+  wrist: {params: {env: paper_eq27_fixed}}

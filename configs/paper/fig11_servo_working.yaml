@@ -1,0 +1,6 @@
+# Paper Fig. 11: F_r = 0 N, eq. 27 environment (cubic, K_e(t) = 15 sin(πt/10) + 15 N/mm³), moving;
+# on the ideal position servo, HA controller, working reading.
+include: [base/servo.yaml, ctrl/ha_working.yaml]
+blocks:
+  imp: {inputs: {force_ref: 0}}
+  servo: {params: {env: paper_eq27_moving}}

@@ -1,0 +1,6 @@
+# Paper Fig. 14 (experiment, F_r = 1 N), contact object: rubber ball (hand-held);
+# on the ideal position servo, HA controller, working reading.
+include: [base/servo_experiment.yaml, ctrl/ha_working.yaml]
+blocks:
+  imp: {inputs: {force_ref: 1}}
+  servo: {params: {env: rubber_ball}}

@@ -1,0 +1,6 @@
+# Paper Fig. 16 (experiment, F_r = 5 N), contact object: rubber ball (hand-held);
+# on the ideal position servo, HA controller as printed (mode: paper).
+include: [base/servo_experiment.yaml, ctrl/ha_paper.yaml]
+blocks:
+  imp: {inputs: {force_ref: 5}}
+  servo: {params: {env: rubber_ball}}

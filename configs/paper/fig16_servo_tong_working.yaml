@@ -1,0 +1,6 @@
+# Paper Fig. 16 (experiment, F_r = 5 N), contact object: tong (hand-held);
+# on the ideal position servo, HA controller, working reading.
+include: [base/servo_experiment.yaml, ctrl/ha_working.yaml]
+blocks:
+  imp: {inputs: {force_ref: 5}}
+  servo: {params: {env: tong}}
