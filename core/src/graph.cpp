@@ -87,6 +87,7 @@ void Graph::tick_timed(std::int64_t* ns) {
     exec_[i].block->update(tk);
     ns[i] += mono_ns() - t0;
   }
+  current_ = nullptr;
   ++n_;
 }
 

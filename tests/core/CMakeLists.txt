@@ -13,7 +13,6 @@ pneuma_add_test(test_core
 target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
 add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin pneuma)
 
-pneuma_add_test(test_realtime SOURCES test_realtime.cpp LIBS pneuma_testing LABELS rt)
+pneuma_add_test(test_realtime SOURCES test_realtime.cpp LIBS pneuma_testing LABELS rt SERIAL)
 target_compile_definitions(test_realtime PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
 add_dependencies(test_realtime pneuma_test pneuma)
-set_tests_properties(${test_realtime_TESTS} PROPERTIES RUN_SERIAL ON)

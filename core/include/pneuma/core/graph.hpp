@@ -87,22 +87,29 @@ class Graph {
   void tick() {
     if (n_ == next_scheduled_tick_) apply_scheduled();
     const Tick tk{n_, static_cast<double>(n_ * tick_ns_) / 1e9};  // one rounding: exact where representable
-    for (Exec& e : exec_) {
-      current_ = &e;
-      if (--e.countdown == 0) {
-        e.countdown = e.period;
-        e.due = true;
-        e.block->step(tk);
-      } else {
-        e.due = false;
+    Exec* e = exec_.data();
+    Exec* const end = e + exec_.size();
+    try {  // free on the normal path; names the block when one throws
+      for (; e != end; ++e) {
+        if (--e->countdown == 0) {
+          e->countdown = e->period;
+          e->due = true;
+          e->block->step(tk);
+        } else {
+          e->due = false;
+        }
       }
-    }
-    for (const std::size_t i : update_idx_) {
-      current_ = &exec_[i];
-      if (exec_[i].due) exec_[i].block->update(tk);
+      for (const std::size_t i : update_idx_) {
+        e = &exec_[i];
+        if (e->due) e->block->update(tk);
+      }
+    } catch (...) {
+      current_ = e;
+      throw;
     }
     ++n_;
   }
+  void deactivate();
   /// Prepares a swap off the real-time thread: loads the library (a copy of `library`
   /// under a unique name when given), configures and activates the new instance, checks
   /// its ports against the running block. Null with the reason in `diags` on failure.
@@ -134,7 +141,6 @@ class Graph {
   const BlockInstance* owner_of(const PortInfo* p) const;
   /// Was block k of the schedule due in the last tick.
   bool due(std::size_t k) const { return exec_[k].due; }
-  void deactivate();
   /// The graph's safe state: on_fault() on every actuator block, in schedule order.
   void enter_safe_state(const char* reason) noexcept;
 

@@ -1,0 +1,83 @@
+// rig.ati_netft — ATI Net F/T box over UDP RDT (netft_link.hpp), for labs without the
+// analog F/T on the Mega2560. step() only pops the link's queue.
+// Outputs wrench double[6] N, N·m (newest record), force double N = ‖(Fx, Fy, Fz)‖,
+//         link_ok bool (a record within timeout), age int64 ticks since the last record,
+//         heartbeat double (records received: for safety.supervisor's stale check),
+//         lost int64, reordered int64, bad_size int64 (records dropped by kind)
+// Parameters: address (IP of the box, default 192.168.1.1), port (49152),
+//   counts_per_force [1, 1e9] (1e6), counts_per_torque [1, 1e9] (1e6) (the box's
+//   configuration page), bias flag (true: software bias before streaming), timeout s
+//   (10 ms), restart s (0.1 s: the streaming request is repeated after this silence).
+#include <cmath>
+
+#include "netft_link.hpp"
+#include "pneuma/block.hpp"
+#include "pneuma/plugin.hpp"
+
+namespace pneuma::rig {
+
+namespace {
+
+class NetFtBlock final : public Block {
+ public:
+  void configure(Config& c) override {
+    opts_.address = c.text("address", {.def = "192.168.1.1", .doc = "IP address of the Net F/T box"});
+    opts_.port = static_cast<unsigned short>(c.integer("port", {.def = 49152, .min = 1, .max = 65535}));
+    opts_.counts_per_force = c.real("counts_per_force", {.def = 1e6, .min = 1.0, .max = 1e9, .doc = "counts per N"});
+    opts_.counts_per_torque = c.real("counts_per_torque", {.def = 1e6, .min = 1.0, .max = 1e9, .doc = "counts per N*m"});
+    opts_.bias = c.flag("bias", {.def = true, .doc = "software bias before streaming"});
+    opts_.restart_s = c.real("restart", {.def = 0.1, .unit = "s", .min = 0.01, .max = 10.0});
+    const double timeout = c.real("timeout", {.def = 0.010, .unit = "s", .min = 0.0, .max = 10.0});
+    timeout_ticks_ = static_cast<std::int64_t>(std::ceil(timeout / c.period_s() - 1e-9));
+    const std::vector<std::string> none;
+    c.output("wrench", wrench_, {.size = 6, .unit = "N, N*m", .depends_on = none});
+    c.output("force", force_, {.unit = "N", .depends_on = none});
+    c.output("link_ok", link_ok_, {.depends_on = none});
+    c.output("age", age_, {.doc = "ticks since the last record", .depends_on = none});
+    c.output("heartbeat", heartbeat_, {.doc = "records received", .depends_on = none});
+    c.output("lost", lost_, {.depends_on = none});
+    c.output("reordered", reordered_, {.depends_on = none});
+    c.output("bad_size", bad_size_, {.depends_on = none});
+  }
+  void activate() override {
+    link_ = std::make_unique<NetFtLink>(opts_);
+    link_->start();
+    age_count_ = timeout_ticks_ + 1;
+    count_ = 0;
+  }
+  void step(const Tick&) override {
+    FtSample s;
+    bool got = false;
+    while (link_->samples().try_pop(s)) {
+      last_ = s;
+      got = true;
+      ++count_;
+    }
+    age_count_ = got ? 0 : age_count_ + 1;
+    for (int i = 0; i < 6; ++i) wrench_[i] = last_.wrench[i];
+    force_ = std::sqrt(last_.wrench[0] * last_.wrench[0] + last_.wrench[1] * last_.wrench[1] + last_.wrench[2] * last_.wrench[2]);
+    link_ok_ = age_count_ <= timeout_ticks_;
+    age_ = age_count_;
+    heartbeat_ = static_cast<double>(count_);
+    const auto& k = link_->counters();
+    lost_ = k.lost.load(std::memory_order_relaxed);
+    reordered_ = k.reordered.load(std::memory_order_relaxed);
+    bad_size_ = k.bad_size.load(std::memory_order_relaxed);
+  }
+  void deactivate() override { link_.reset(); }
+
+ private:
+  NetFtOptions opts_;
+  std::int64_t timeout_ticks_ = 10, age_count_ = 0, count_ = 0;
+  FtSample last_{};
+  std::unique_ptr<NetFtLink> link_;
+  Output<double> wrench_, force_, heartbeat_;
+  Output<bool> link_ok_;
+  Output<std::int64_t> age_, lost_, reordered_, bad_size_;
+};
+
+}  // namespace
+
+void register_netft(Registry& r) { r.add<NetFtBlock>("ati_netft", "ATI Net F/T over UDP RDT: wrench, link health"); }
+
+}  // namespace pneuma::rig

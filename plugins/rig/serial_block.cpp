@@ -1,0 +1,227 @@
+// rig.serial — the Mega2560 rig over USB serial (docs/RIG_PROTOCOL.md, DESIGN §6).
+//   step(): pop the statuses that arrived, convert the newest one (calibration.hpp);
+//   update(): push this tick's valve command into the link's queue. The link thread does
+//   the I/O; the outputs depend on no input in the same tick (loops through it are legal).
+// Input   valves bool[8]   (command: valves) on/off states each tick, e.g. sup.valves;
+//                          [m1 in, m1 out, …, m4 out]
+//         duty double[8]   (command: duty) duties in [0, 1] for the firmware's PWM
+// Outputs theta double[2] rad, wrench double[6] N, N·m (calibrated ADC0..7),
+//         volts double[8] V (raw), link_ok bool (connected and age ≤ timeout),
+//         age int64 ticks since the last status, heartbeat double (statuses received:
+//         wire to safety.supervisor's `sensor` with stale_ticks, a dead link then trips
+//         it), vented bool (the firmware's watchdog vented), applied bool[8] (pin states
+//         the firmware reported), errors int64 (CRC + framing errors, host and firmware),
+//         lost int64 (commands without a status), rtt double s (last round trip)
+// Parameters: port (device, or `simavr` / `simavr:FILE.elf`: the firmware emulated
+//   in-process behind a pty), baud (1000000), command valves|duty, pwm_period s
+//   [1 ms, 100 ms] 40 ms, watchdog s [2 ms, 1 s] 50 ms (firmware), timeout s 10 ms,
+//   reconnect s 0.2 s, connect_timeout s 2 s (activate() fails without an answer), vref V 5, ft_matrix [36] (identity), ft_zero V[6] (2.5),
+//   theta_gain rad/V [2] (1), theta_zero V[2] (2.5).
+// On a fault: one all-vent command is queued at once and sent on the next poll
+// (≤ 0.2 ms), rather than waiting for the firmware watchdog (50 ms); deactivate() sends
+// the vent frame again before closing. The firmware watchdog remains the last resort.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "calibration.hpp"
+#include "pneuma/block.hpp"
+#include "pneuma/plugin.hpp"
+#include "serial_link.hpp"
+#ifdef PNEUMA_RIG_HAVE_SIMAVR
+#include "sim/emulated_rig.hpp"
+#endif
+
+namespace pneuma::rig {
+
+namespace {
+
+constexpr const char* kSimPrefix = "simavr";
+
+class SerialBlock final : public Block {
+ public:
+  void configure(Config& c) override {
+    port_ = c.text("port", {.def = "/dev/ttyACM0", .doc = "serial device, or simavr[:FILE.elf] for the emulated firmware"});
+    opts_.baud = static_cast<unsigned>(c.integer("baud", {.def = 1'000'000, .min = 9600, .max = 4'000'000}));
+    duty_mode_ = c.choice("command", {.def = "valves", .choices = {"valves", "duty"},
+                                      .doc = "valves: on/off each tick; duty: firmware software PWM"}) == "duty";
+    const double pwm = c.real("pwm_period", {.def = 0.040, .unit = "s", .min = 0.001, .max = 0.1, .doc = "firmware PWM period"});
+    const double wd = c.real("watchdog", {.def = 0.050, .unit = "s", .min = 0.002, .max = 1.0,
+                                          .doc = "firmware vents without a valid command for this long"});
+    const double timeout = c.real("timeout", {.def = 0.010, .unit = "s", .min = 0.0, .max = 10.0,
+                                              .doc = "link_ok goes false when no status arrived for this long"});
+    connect_timeout_s_ = c.real("connect_timeout", {.def = 2.0, .unit = "s", .min = 0.0, .max = 60.0,
+                                                    .doc = "activate() waits this long for the firmware's first answer"});
+    opts_.reconnect_s = c.real("reconnect", {.def = 0.2, .unit = "s", .min = 0.01, .max = 60.0});
+    cal_.vref_v = c.real("vref", {.def = 5.0, .min = 1.0, .max = 5.5, .doc = "ADC reference, V"});
+    std::vector<double> eye(36, 0.0);
+    for (int i = 0; i < 6; ++i) eye[7 * i] = 1.0;
+    const auto m = c.reals("ft_matrix", {.def = eye, .size = 36, .doc = "6x6 row-major, N/V and N*m/V"});
+    const auto z = c.reals("ft_zero", {.def = std::vector<double>(6, 2.5), .size = 6, .doc = "F/T zero voltages, V"});
+    const auto g = c.reals("theta_gain", {.def = std::vector<double>(2, 1.0), .size = 2, .doc = "rad/V of ADC6, ADC7"});
+    const auto tz = c.reals("theta_zero", {.def = std::vector<double>(2, 2.5), .size = 2, .doc = "V at theta = 0"});
+    for (int i = 0; i < 36; ++i) cal_.ft_matrix[i] = m[i];
+    for (int i = 0; i < 6; ++i) cal_.ft_zero_v[i] = z[i];
+    for (int j = 0; j < 2; ++j) {
+      cal_.theta_gain[j] = g[j];
+      cal_.theta_zero_v[j] = tz[j];
+    }
+    opts_.config.pwm_period_100us = static_cast<std::uint16_t>(std::lround(pwm / 1e-4));
+    opts_.config.watchdog_ms = static_cast<std::uint16_t>(std::lround(wd / 1e-3));
+    timeout_ticks_ = static_cast<std::int64_t>(std::ceil(timeout / c.period_s() - 1e-9));
+    if (!c.describing() && port_.rfind(kSimPrefix, 0) == 0) {
+#ifdef PNEUMA_RIG_HAVE_SIMAVR
+      elf_ = port_.size() > 7 && port_[6] == ':' ? port_.substr(7) : std::string{};
+#ifdef PNEUMA_RIG_FIRMWARE_ELF
+      if (elf_.empty()) elf_ = PNEUMA_RIG_FIRMWARE_ELF;
+#endif
+      if (elf_.empty()) c.error("parameter 'port': 'simavr' needs a firmware ELF (simavr:FILE.elf): this build has none");
+#else
+      c.error("parameter 'port': this build of the rig plugin has no simavr emulator (install libsimavr-dev)");
+#endif
+    }
+    if (duty_mode_)
+      c.input("duty", duty_, {.size = 8, .doc = "duties in [0, 1], [m1 in, m1 out, ..., m4 out]"});
+    else
+      c.input("valves", valves_, {.size = 8, .doc = "valve states, [m1 in, m1 out, ..., m4 out]; true = open"});
+    c.output("theta", theta_, {.size = 2, .unit = "rad", .depends_on = std::vector<std::string>{}});
+    c.output("wrench", wrench_, {.size = 6, .unit = "N, N*m", .depends_on = std::vector<std::string>{}});
+    c.output("volts", volts_, {.size = 8, .unit = "V", .depends_on = std::vector<std::string>{}});
+    c.output("link_ok", link_ok_, {.doc = "connected and a status within timeout", .depends_on = std::vector<std::string>{}});
+    c.output("age", age_, {.doc = "ticks since the last status", .depends_on = std::vector<std::string>{}});
+    c.output("heartbeat", heartbeat_, {.doc = "statuses received (for a staleness check)", .depends_on = std::vector<std::string>{}});
+    c.output("vented", vented_, {.doc = "the firmware watchdog vented the valves", .depends_on = std::vector<std::string>{}});
+    c.output("applied", applied_, {.size = 8, .doc = "valve pins the firmware reported", .depends_on = std::vector<std::string>{}});
+    c.output("errors", errors_, {.doc = "CRC and framing errors, host + firmware", .depends_on = std::vector<std::string>{}});
+    c.output("lost", lost_, {.doc = "commands that got no status", .depends_on = std::vector<std::string>{}});
+    c.output("rtt", rtt_, {.unit = "s", .doc = "round trip of the last status", .depends_on = std::vector<std::string>{}});
+    c.use_update();
+    c.drives_actuators();
+  }
+
+  void activate() override {
+    deactivate();
+    opts_.port = port_;
+#ifdef PNEUMA_RIG_HAVE_SIMAVR
+    if (!elf_.empty()) {
+      emu_ = std::make_unique<EmulatedRig>(elf_);
+      opts_.port = emu_->port();
+    }
+#endif
+    link_ = std::make_unique<SerialLink>(opts_);
+    link_->start();
+    // Off the real-time path: the run starts with a live link, so that the supervisor's
+    // staleness check does not trip on the connection time.
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(connect_timeout_s_);
+    while (!link_->counters().config_ok.load() && std::chrono::steady_clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (connect_timeout_s_ > 0 && !link_->counters().config_ok.load()) {
+      deactivate();
+      throw std::runtime_error("rig.serial: no answer to CONFIG from '" + port_ + "' within " +
+                               std::to_string(connect_timeout_s_) + " s (cable, port, baud, firmware version?)");
+    }
+    while (link_->samples().try_pop(last_)) {
+    }
+    age_count_ = timeout_ticks_ + 1;
+    heartbeat_count_ = 0;
+    faulted_ = false;
+    have_ = false;
+  }
+
+  // The outputs come from the statuses (state), the command from this tick's inputs:
+  // outputs in step(), inputs in update(), so a loop through the supervisor is legal.
+  void update(const Tick&) override {
+    Command cmd;
+    if (faulted_) {
+      cmd.bits = RIG_VENT_MASK;
+    } else if (duty_mode_) {
+      cmd.type = RIG_T_DUTY;
+      for (int k = 0; k < 8; ++k) {
+        const double d = duty_[k];
+        cmd.duty[k] = static_cast<std::uint8_t>(std::isfinite(d) ? std::lround(std::clamp(d, 0.0, 1.0) * 255.0) : 0);
+      }
+    } else {
+      cmd.bits = 0;
+      for (int k = 0; k < 8; ++k) cmd.bits |= static_cast<std::uint8_t>(valves_[k] ? 1u << k : 0u);
+    }
+    link_->commands().try_push(cmd);
+  }
+
+  void step(const Tick&) override {
+    Sample s;
+    bool got = false;
+    while (link_->samples().try_pop(s)) {
+      got = true;
+      last_ = s;
+      ++heartbeat_count_;
+    }
+    if (got) {
+      age_count_ = 0;
+      have_ = true;
+      cal_.apply(last_.status.adc, v_, w_, th_);
+    } else if (age_count_ < (std::int64_t{1} << 62)) {
+      ++age_count_;
+    }
+    const auto& k = link_->counters();
+    for (int i = 0; i < 2; ++i) theta_[i] = have_ ? th_[i] : 0.0;
+    for (int i = 0; i < 6; ++i) wrench_[i] = have_ ? w_[i] : 0.0;
+    for (int i = 0; i < 8; ++i) {
+      volts_[i] = have_ ? v_[i] : 0.0;
+      applied_[i] = have_ && ((last_.status.valves >> i) & 1u);
+    }
+    link_ok_ = k.connected.load(std::memory_order_relaxed) && age_count_ <= timeout_ticks_;
+    age_ = age_count_;
+    heartbeat_ = static_cast<double>(heartbeat_count_);
+    vented_ = have_ && (last_.status.flags & RIG_F_VENTED);
+    errors_ = k.crc_errors.load(std::memory_order_relaxed) + k.header_errors.load(std::memory_order_relaxed) +
+              last_.status.crc_errors + last_.status.frame_errors;
+    lost_ = k.lost.load(std::memory_order_relaxed);
+    rtt_ = last_.rtt_s;
+  }
+
+  void on_fault(const char*) noexcept override {
+    faulted_ = true;
+    Command vent;
+    if (link_) link_->commands().try_push(vent);
+  }
+
+  void deactivate() override {
+    if (link_) link_->stop();  // sends the vent frame
+    link_.reset();
+#ifdef PNEUMA_RIG_HAVE_SIMAVR
+    emu_.reset();
+#endif
+  }
+
+  ~SerialBlock() override { deactivate(); }
+
+ private:
+  std::string port_, elf_;
+  LinkOptions opts_;
+  Calibration cal_;
+  bool duty_mode_ = false, faulted_ = false, have_ = false;
+  std::int64_t timeout_ticks_ = 10, age_count_ = 0, heartbeat_count_ = 0;
+  Sample last_{};
+  double v_[8] = {}, w_[6] = {}, th_[2] = {};
+  double connect_timeout_s_ = 2.0;
+  std::unique_ptr<SerialLink> link_;
+#ifdef PNEUMA_RIG_HAVE_SIMAVR
+  std::unique_ptr<EmulatedRig> emu_;
+#endif
+  Input<bool> valves_;
+  Input<double> duty_;
+  Output<double> theta_, wrench_, volts_, heartbeat_, rtt_;
+  Output<bool> link_ok_, vented_, applied_;
+  Output<std::int64_t> age_, errors_, lost_;
+};
+
+}  // namespace
+
+void register_serial(Registry& r) {
+  r.add<SerialBlock>("serial", "the Mega2560 rig over USB serial: valve commands out, F/T and angles in, link health");
+}
+
+}  // namespace pneuma::rig

@@ -1,0 +1,56 @@
+# The rig: frame codec, the firmware in simavr, the serial block over a pty against the
+# emulated firmware, the Net F/T block against a UDP double on 127.0.0.1, a bounded fuzz
+# run of the decoders. Emulator tests are always registered; they skip, saying why, when
+# avr-gcc or libsimavr were not found (apt-get install gcc-avr avr-libc binutils-avr
+# libsimavr-dev).
+if(NOT TARGET pneuma_rig)
+  return()
+endif()
+
+pneuma_add_test(test_rig_protocol SOURCES test_rig_protocol.cpp test_rig_netft_codec.cpp LIBS pneuma_rig_io LABELS rig)
+pneuma_add_test(test_rig_netft SOURCES test_rig_netft.cpp LIBS pneuma_rig_io pneuma_testing LABELS rig)
+
+if(PNEUMA_RIG_HAVE_SIMAVR AND PNEUMA_RIG_FIRMWARE_ELF)
+  pneuma_add_test(test_rig_firmware SOURCES test_rig_firmware.cpp LIBS pneuma_rig_io LABELS rig SERIAL)
+  pneuma_add_test(test_rig_serial SOURCES test_rig_serial.cpp LIBS pneuma_rig_io pneuma_testing LABELS rig SERIAL)
+  add_dependencies(test_rig_firmware pneuma_rig_firmware)
+  add_dependencies(test_rig_serial pneuma_rig_firmware)
+else()
+  pneuma_add_test(test_rig_firmware SOURCES test_rig_skipped.cpp LIBS pneuma_rig_io LABELS rig)
+endif()
+
+# libFuzzer on the frame and RDT decoders, 20 s (ctest -L fuzz); skips without clang's
+# fuzzer runtime.
+find_program(PNEUMA_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
+set(fuzz_ok OFF)
+if(PNEUMA_CLANGXX)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp
+       "#include <cstdint>\n#include <cstddef>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
+  execute_process(COMMAND ${PNEUMA_CLANGXX} -fsanitize=fuzzer,address ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp
+                          -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe RESULT_VARIABLE probe OUTPUT_QUIET ERROR_QUIET)
+  if(probe EQUAL 0)
+    set(fuzz_ok ON)
+  endif()
+endif()
+if(fuzz_ok)
+  set(fuzz_bin ${PROJECT_BINARY_DIR}/tests/rig_fuzz_decoders)
+  set(fuzz_src ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_decoders.cpp ${PROJECT_SOURCE_DIR}/plugins/rig/netft_rdt.cpp)
+  set(fuzz_obj ${CMAKE_CURRENT_BINARY_DIR}/fuzz_rig_protocol.o)
+  set(fuzz_flags -O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_custom_command(OUTPUT ${fuzz_bin}
+    COMMAND ${PNEUMA_CLANGXX} -x c -std=c99 ${fuzz_flags} -fsanitize=fuzzer-no-link -c
+            ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.c -o ${fuzz_obj}
+    COMMAND ${PNEUMA_CLANGXX} -std=c++20 ${fuzz_flags} -fsanitize=fuzzer
+            -I${PROJECT_SOURCE_DIR}/firmware/protocol -I${PROJECT_SOURCE_DIR}/plugins/rig -I${PROJECT_SOURCE_DIR}/core/include
+            ${fuzz_src} ${fuzz_obj} -o ${fuzz_bin}
+    DEPENDS ${fuzz_src} ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.c ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.h
+    COMMENT "clang libFuzzer: rig frame and RDT decoders" VERBATIM)
+  add_custom_target(rig_fuzz_decoders ALL DEPENDS ${fuzz_bin})
+  add_test(NAME rig_fuzz_decoders COMMAND ${fuzz_bin} -max_total_time=20 -timeout=2 -rss_limit_mb=512 -print_final_stats=1)
+else()
+  add_test(NAME rig_fuzz_decoders COMMAND ${CMAKE_COMMAND} -E echo
+           "SKIPPED: clang with -fsanitize=fuzzer not found (apt-get install clang)")
+  set_tests_properties(rig_fuzz_decoders PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
+# RUN_SERIAL: a core-hogging fuzzer beside the wall-clock emulator tests would starve them.
+set_tests_properties(rig_fuzz_decoders PROPERTIES LABELS "rig;fuzz" TIMEOUT 60 RUN_SERIAL TRUE)
