@@ -1,0 +1,23 @@
+# pneuma_identify: offline identification of the environment (eq. 2, eq. 27, time-varying
+# stiffness) and of the Hammerstein impedance model from CSV logs, with Ceres.
+# Jacobians are analytic (forward sensitivities for the simulated models), so no
+# translation unit instantiates Ceres autodiff (DESIGN.md §3: ~4 s and 0.5 GB each).
+find_package(Ceres 2.1 REQUIRED)
+add_library(pneuma_identify STATIC
+  src/csv.cpp
+  src/dataset.cpp
+  src/filters.cpp
+  src/statistics.cpp
+  src/solve.cpp
+  src/environment_fit.cpp
+  src/hammerstein_sim.cpp
+  src/hammerstein_fit.cpp
+  src/svg_plot.cpp
+  src/outputs.cpp
+  src/job.cpp
+  src/cmd_identify.cpp)
+target_include_directories(pneuma_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+target_link_libraries(pneuma_identify PUBLIC pneuma_core Eigen3::Eigen
+  PRIVATE Ceres::ceres Boost::program_options yaml-cpp)
+set_property(GLOBAL APPEND PROPERTY PNEUMA_BENCH_LIBS pneuma_identify)

@@ -1,0 +1,56 @@
+// What a fit reports: parameters with standard deviations (Ceres covariance scaled by the
+// residual variance), warnings, fit % on estimation and validation data, residual
+// whiteness, and the traces the plots and the CSV are drawn from.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pneuma/ident/statistics.hpp"
+
+namespace pneuma::ident {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Parameter {
+  std::string name;  ///< e.g. K_e, C_e, x_e, alpha4, M
+  std::string unit;  ///< of value and sigma (SI, or the Hammerstein model's length unit)
+  double value = 0.0;
+  double sigma = kNaN;  ///< NaN: not computed (fixed, or the covariance failed)
+  std::string alt_unit;  ///< the paper's unit (N/mm …); empty: same as unit
+  double alt_scale = 1.0;  ///< value in alt_unit = alt_scale · value
+  bool fixed = false;
+  bool at_bound = false;
+  double truth_hint = kNaN;  ///< unused by fits; tests may fill it for printing
+};
+
+struct Trace {
+  std::string file;
+  std::vector<double> t, measured, model;
+  std::size_t split = 0;  ///< first validation sample (== size: none)
+};
+
+struct FitResult {
+  std::string model;   ///< linear, cubic, hammerstein
+  std::string signal;  ///< what was fitted, with unit ("force [N]")
+  std::vector<Parameter> params;
+  std::vector<std::string> warnings;
+  bool covariance_ok = false;
+  double fit_estimation = kNaN, fit_validation = kNaN;  ///< fit %
+  std::size_t n_estimation = 0, n_validation = 0;
+  double residual_std = kNaN;  ///< on the estimation data, in the signal's unit
+  Whiteness whiteness;         ///< of the estimation residual
+  int iterations = 0;
+  double initial_cost = 0.0, final_cost = 0.0, seconds = 0.0;
+  std::string termination;
+  std::vector<Trace> traces;
+  std::vector<std::pair<double, double>> static_curve;  ///< (input, static output)
+  std::string static_x, static_y;                       ///< axis labels
+  std::vector<std::pair<std::string, double>> extra;    ///< model-specific numbers for the JSON
+
+  const Parameter& param(const std::string& name) const;
+};
+
+}  // namespace pneuma::ident

@@ -1,0 +1,128 @@
+#include "pneuma/ident/csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace pneuma::ident {
+
+std::string located(const std::string& file, int line, int col, const std::string& what) {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line);
+  if (line > 0 && col > 0) s += ":" + std::to_string(col);
+  return s + ": error: " + what;
+}
+
+int CsvTable::find(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+std::string list_names(const std::vector<std::string>& names) {
+  std::string s;
+  const std::size_t shown = std::min<std::size_t>(names.size(), 12);
+  for (std::size_t i = 0; i < shown; ++i) s += (i ? ", " : "") + names[i];
+  if (names.size() > shown) s += ", ... (" + std::to_string(names.size()) + " in all)";
+  return s;
+}
+
+std::string trim(std::string_view v) {
+  while (!v.empty() && (v.front() == ' ' || v.front() == '\t')) v.remove_prefix(1);
+  while (!v.empty() && (v.back() == ' ' || v.back() == '\t' || v.back() == '\r')) v.remove_suffix(1);
+  return std::string(v);
+}
+
+}  // namespace
+
+const std::vector<double>& CsvTable::column(const std::string& name) const {
+  const int i = find(name);
+  if (i < 0 || (columns[i].empty() && n_rows > 0))
+    throw InputError(located(file, 1, 1, "no column '" + name + "' (columns: " + list_names(names) + ")"));
+  return columns[i];
+}
+
+CsvTable parse_csv(const std::string& text, const std::string& file, const std::vector<std::string>& needed) {
+  CsvTable t;
+  t.file = file;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!trim(line).empty()) break;
+  }
+  if (trim(line).empty()) throw InputError(located(file, 0, 0, "empty file: expected a header `t,block.port,...`"));
+  {
+    std::size_t pos = 0;
+    int col = 1;
+    while (true) {
+      const std::size_t comma = line.find(',', pos);
+      std::string name = trim(std::string_view(line).substr(pos, comma == std::string::npos ? line.npos : comma - pos));
+      if (name.size() >= 2 && name.front() == '"' && name.back() == '"') name = name.substr(1, name.size() - 2);
+      if (name.empty()) throw InputError(located(file, line_no, col, "empty column name in the header"));
+      if (t.find(name) >= 0) throw InputError(located(file, line_no, col, "duplicate column '" + name + "'"));
+      t.names.push_back(name);
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+      ++col;
+    }
+  }
+  const int header_line = line_no;
+  std::vector<char> keep(t.names.size(), needed.empty() ? 1 : 0);
+  for (const auto& n : needed) {
+    const int i = t.find(n);
+    if (i < 0)
+      throw InputError(located(file, header_line, 1, "no column '" + n + "' (columns: " + list_names(t.names) + ")"));
+    keep[i] = 1;
+  }
+  t.columns.assign(t.names.size(), {});
+  const std::size_t nf = t.names.size();
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty()) continue;
+    std::size_t pos = 0;
+    std::size_t field = 0;
+    while (true) {
+      const std::size_t comma = line.find(',', pos);
+      if (field >= nf)
+        throw InputError(located(file, line_no, static_cast<int>(field) + 1,
+                                 "too many fields: the header has " + std::to_string(nf)));
+      if (keep[field]) {
+        const std::string cell = trim(std::string_view(line).substr(pos, comma == std::string::npos ? line.npos : comma - pos));
+        double v = 0.0;
+        const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+        const int col = static_cast<int>(field) + 1;
+        const std::string what = "column '" + t.names[field] + "'";
+        if (cell.empty()) throw InputError(located(file, line_no, col, "empty field in " + what));
+        if (r.ec != std::errc() || r.ptr != cell.data() + cell.size())
+          throw InputError(located(file, line_no, col, "'" + cell + "' in " + what + " is not a number"));
+        if (!std::isfinite(v))
+          throw InputError(located(file, line_no, col, "'" + cell + "' in " + what + " is not finite (NaN or inf)"));
+        t.columns[field].push_back(v);
+      }
+      ++field;
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+    if (field != nf)
+      throw InputError(located(file, line_no, static_cast<int>(field),
+                               "too few fields: " + std::to_string(field) + " of " + std::to_string(nf)));
+    t.lines.push_back(line_no);
+    ++t.n_rows;
+  }
+  return t;
+}
+
+CsvTable read_csv(const std::string& path, const std::vector<std::string>& needed) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(located(path, 0, 0, "cannot open the file"));
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_csv(ss.str(), path, needed);
+}
+
+}  // namespace pneuma::ident

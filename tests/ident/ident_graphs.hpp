@@ -1,0 +1,47 @@
+// Experiments for the round trips: pneuma's servo plant pressing a known environment,
+// logged through the encoder (13 bit) and the F/T sensor (noise), as identification data.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "graph_fixture.hpp"
+#include "pneuma/ident/dataset.hpp"
+
+namespace ident_test {
+
+/// θ_Y = offset + 2.5° sin(0.7 Hz) + 1° sin(3.1 Hz); contact at θ_e = 10° (x_e = R θ_e).
+inline std::string servo_graph(const std::string& env_params, double seconds, int seed, double offset_deg = 11.5) {
+  char head[512];
+  std::snprintf(head, sizeof head,
+                "tick: 1ms\nduration: %gs\nseed: %d\nblocks:\n"
+                "  slow: {type: trajectory.joint, params: {shape: sine, amplitude: 2.5deg, offset: %gdeg, omega: 4.39822971502571}}\n"
+                "  fast: {type: trajectory.joint, params: {shape: sine, amplitude: 1deg, omega: 19.47787445225672}}\n",
+                seconds, seed, offset_deg);
+  return std::string(head) +
+         "  plan: {type: basic.sum, params: {signs: '++', size: 2}, inputs: {u1: slow.theta, u2: fast.theta}}\n"
+         "  servo:\n    type: plant.servo\n    inputs: {theta_ref: plan.y}\n"
+         "    params: {env: paper_fixed, response: second_order, wn: 60, zeta: 0.8, env_position: [0.017364817766693, 0, 0.098480775301221], " +
+         env_params +
+         "}\n"
+         "  enc: {type: sensors.angle, inputs: {theta: servo.theta}}\n"
+         "  ft: {type: sensors.ft, params: {force_noise_std: 0.2N, accuracy: 0}, inputs: {wrench: servo.wrench}}\n"
+         "log: {signals: [enc.theta, ft.force, servo.force], period: 1ms}\n";
+}
+
+constexpr double kThetaE = 0.17453292519943295;  // 10°
+constexpr double kLever = 0.1;
+
+/// The run as an experiment: x = R θ_Y from the encoder, f from the F/T sensor.
+inline pneuma::ident::Experiment experiment(const pneuma::testing::Run& run, const std::string& name) {
+  pneuma::ident::Experiment e;
+  e.file = name;
+  e.t = run.t;
+  e.dt = run.t[1] - run.t[0];
+  e.signal["x"] = run.column("enc.theta[1]");
+  for (double& v : e.signal["x"]) v *= kLever;
+  e.signal["f"] = run.column("ft.force");
+  return e;
+}
+
+}  // namespace ident_test
