@@ -10,29 +10,14 @@
 #include <regex>
 #include <sstream>
 
+#include "graph_fixture.hpp"
 #include "pneuma/core/plugin_loader.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr
-};
-
-Result pneuma_cmd(const std::string& args) {
-  const std::string cmd = std::string(PNEUMA_BINARY_DIR) + "/bin/pneuma " + args + " 2>&1";
-  Result r{-1, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using pneuma::testing::pneuma_cmd;
 
 std::string src(const std::string& rel) { return std::string(PNEUMA_SOURCE_DIR) + "/" + rel; }
 

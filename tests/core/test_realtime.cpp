@@ -134,14 +134,6 @@ TEST(Faults, NanCanBeIgnoredOnPurpose) {
   EXPECT_EQ(run.t.size(), 10u);
 }
 
-int cli(const std::string& args, std::string& out) {
-  FILE* p = popen((std::string(PNEUMA_BINARY_DIR) + "/bin/pneuma " + args + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
 
 TEST(Faults, CliExitsNonZeroAndWritesTheReasonToTheEventLog) {
   const fs::path dir = fs::temp_directory_path();
@@ -150,8 +142,9 @@ TEST(Faults, CliExitsNonZeroAndWritesTheReasonToTheEventLog) {
       "duration: 1s\nblocks:\n  bad: {type: test.misbehaves, params: {throw_at: 20}}\n"
       "  valve: {type: test.valve, inputs: {command: true}}\n");
   fs::remove(ev);
-  std::string out;
-  EXPECT_EQ(cli("run " + graph.string() + " --log " + log.string(), out), 1);
+  const auto r = pneuma::testing::pneuma_cmd("run " + graph.string() + " --log " + log.string());
+  const std::string& out = r.out;
+  EXPECT_EQ(r.code, 1);
   EXPECT_NE(out.find("fault at t = 0.02 s: block 'bad' threw: sensor driver crashed"), std::string::npos) << out;
   std::ifstream in(ev);
   std::string events((std::istreambuf_iterator<char>(in)), {});

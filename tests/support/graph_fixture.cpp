@@ -1,6 +1,10 @@
 #include "graph_fixture.hpp"
 
+#include <sys/wait.h>
+
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace pneuma::testing {
@@ -60,6 +64,19 @@ Run run_yaml(const std::string& text, double seconds, LoadOptions o) {
 Run run_file(const std::string& path, double seconds, LoadOptions o) {
   auto g = Graph::from_file(path, test_options(std::move(o)));
   return run_graph(*g, seconds);
+}
+
+CliResult pneuma_cmd(const std::string& args) {
+  const std::string cmd = std::string(PNEUMA_BINARY_DIR) + "/bin/pneuma " + args + " 2>&1";
+  CliResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
 }
 
 std::vector<Diagnostic> check_yaml(const std::string& text, LoadOptions o) {

@@ -35,6 +35,13 @@ Run run_yaml(const std::string& text, double seconds = 0.0, LoadOptions o = {});
 Run run_file(const std::string& path, double seconds = 0.0, LoadOptions o = {});
 Run run_graph(Graph& g, double seconds);
 
+/// `build/bin/pneuma ARGS` as a user runs it: exit code and stdout + stderr.
+struct CliResult {
+  int code = -1;
+  std::string out;
+};
+CliResult pneuma_cmd(const std::string& args);
+
 /// The diagnostics of loading `text` ("line:col: message" strings; empty = valid).
 std::vector<Diagnostic> check_yaml(const std::string& text, LoadOptions o = {});
 std::vector<Diagnostic> check_file(const std::string& path, LoadOptions o = {});
