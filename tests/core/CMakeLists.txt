@@ -16,3 +16,16 @@ add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin pneuma)
 pneuma_add_test(test_realtime SOURCES test_realtime.cpp LIBS pneuma_testing LABELS rt SERIAL)
 target_compile_definitions(test_realtime PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
 add_dependencies(test_realtime pneuma_test pneuma)
+
+# ThreadSanitizer on the SPSC queue and the logger ring (not beside ASan: they exclude
+# each other). The two core sources are compiled into the test with TSan themselves.
+if(NOT PNEUMA_SANITIZE)
+  add_executable(test_tsan test_tsan.cpp ${PROJECT_SOURCE_DIR}/core/src/logger.cpp ${PROJECT_SOURCE_DIR}/core/src/units.cpp)
+  target_include_directories(test_tsan PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
+  target_link_libraries(test_tsan PRIVATE GTest::gtest GTest::gtest_main Threads::Threads yaml-cpp Boost::headers)
+  target_compile_options(test_tsan PRIVATE -fsanitize=thread -g -O1)
+  target_link_options(test_tsan PRIVATE -fsanitize=thread)
+  set_target_properties(test_tsan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(test_tsan PROPERTIES LABELS "core;tsan" ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1"
+                       DISCOVERY_TIMEOUT 60)
+endif()

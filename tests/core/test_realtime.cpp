@@ -32,11 +32,18 @@ std::string with_test_plugins(const std::string& body) {
   return "tick: 1ms\nplugin_paths: [" + std::string(PNEUMA_TEST_PLUGIN_DIR) + "]\n" + body;
 }
 
-TEST(Realtime, PacedRunKeepsTimeAndLogsEveryExecutedTick) {
-  std::ifstream in(std::string(PNEUMA_SOURCE_DIR) + "/configs/examples/demo.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
+TEST(Realtime, PaperGraphPacedKeepsTimeAndLogsEveryExecutedTick) {
+  // the paper's Fig. 6 case on the full pneumatic wrist (HA, working reading), 3 s paced
+  auto g = Graph::from_file(std::string(PNEUMA_SOURCE_DIR) + "/configs/paper/fig06_wrist_working.yaml",
+                            pneuma::testing::test_options());
+  Diagnostics d;
   MemorySink sink;
-  auto r = run_paced(text, 3.0, Pacing::pace, &sink);
+  RunOptions o;
+  o.ticks = 3000;
+  o.pacing = Pacing::pace;
+  o.sink = &sink;
+  o.columns = log_columns(*g, d);
+  auto r = run_graph(*g, o);
   const auto& st = r.timing;
   EXPECT_FALSE(r.faulted) << r.reason;
   EXPECT_EQ(st.executed + st.skipped, 3000);  // every tick executed or counted
@@ -45,10 +52,8 @@ TEST(Realtime, PacedRunKeepsTimeAndLogsEveryExecutedTick) {
   EXPECT_EQ(st.wake.count(), static_cast<std::uint64_t>(st.executed));
   EXPECT_LT(st.wake.quantile(0.5), 200000) << st.report();  // median wake-up latency under 200 µs
   EXPECT_GT(st.tick.count(), 0u);
-  ASSERT_EQ(st.groups.size(), 2u);  // 1 ms and 20 ms rate groups
-  // the 20 ms group ran at every executed multiple of 20 ticks (skipped ticks run nothing)
-  EXPECT_LE(st.groups[1].exec.count(), 150u);
-  EXPECT_GE(st.groups[1].exec.count() + static_cast<std::uint64_t>(st.skipped), 150u);
+  ASSERT_EQ(st.groups.size(), 1u);
+  EXPECT_EQ(st.blocks.size(), g->blocks().size());
   std::printf("%s", st.report().c_str());
 }
 
@@ -62,6 +67,17 @@ RunResult slow_run(const char* policy) {
   char buf[512];
   std::snprintf(buf, sizeof buf, kSlow, policy);
   return run_paced(with_test_plugins(buf), 0.5);
+}
+
+TEST(Realtime, RateGroupsAreTimedApart) {
+  std::ifstream in(std::string(PNEUMA_SOURCE_DIR) + "/configs/examples/demo.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  auto r = run_paced(text, 0.5);
+  const auto& st = r.timing;
+  ASSERT_EQ(st.groups.size(), 2u);  // 1 ms and 20 ms rate groups
+  // the 20 ms group ran at every executed multiple of 20 ticks (skipped ticks run nothing)
+  EXPECT_LE(st.groups[1].exec.count(), 25u);
+  EXPECT_GE(st.groups[1].exec.count() + static_cast<std::uint64_t>(st.skipped), 25u);
 }
 
 TEST(Realtime, OverrunSkipDropsTheMissedTicksAndCountsThem) {
