@@ -50,7 +50,9 @@ TEST(Tsan, LoggerRingBetweenTheSteppingThreadAndTheWriter) {
     for (std::size_t i = 0; i < sink.t.size(); ++i) {
       ASSERT_EQ(sink.columns[0][i], sink.columns[1][i] * 0.5);
     }
-    if (policy == pneuma::FullPolicy::wait) EXPECT_EQ(log.dropped(), 0u);
+    if (policy == pneuma::FullPolicy::wait) {
+      EXPECT_EQ(log.dropped(), 0u);
+    }
   }
 }
 
