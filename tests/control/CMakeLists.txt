@@ -20,3 +20,8 @@ endif()
 if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm)
   pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp LIBS pneuma_testing LABELS control graph slow)
 endif()
+
+# No heap allocation while the paper's graphs step (needs every plugin of the loop).
+if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm)
+  pneuma_add_test(test_alloc_paper SOURCES test_alloc_paper.cpp LIBS pneuma_testing pneuma_alloc_counter LABELS control)
+endif()

@@ -8,7 +8,7 @@ set_target_properties(pneuma_notaplugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRE
 pneuma_add_test(test_core
   SOURCES test_units.cpp test_yaml.cpp test_bad_input.cpp test_schedule.cpp test_run.cpp test_plugins.cpp
           test_alloc.cpp test_spsc.cpp test_basic_blocks.cpp test_cli.cpp test_signals.cpp
-  LIBS pneuma_testing
+  LIBS pneuma_testing pneuma_alloc_counter
   LABELS core)
 target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
 add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin pneuma)

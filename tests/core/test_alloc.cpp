@@ -2,36 +2,22 @@
 // the stepping loop (ticks + log sampling) runs is counted, and the count must be zero.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <new>
 
+#include "alloc_counter.hpp"
 #include "graph_fixture.hpp"
 
-namespace {
-thread_local bool g_counting = false;
-thread_local long g_allocs = 0;
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+using pneuma::testing::allocations;
+using pneuma::testing::count_allocations;
 
 namespace {
 
 TEST(Allocation, CounterSeesAnAllocation) {
-  g_allocs = 0;
-  g_counting = true;
-  auto* v = new std::vector<int>(100);
-  g_counting = false;
-  delete v;
-  EXPECT_GE(g_allocs, 2);  // the counter works, so zero below means zero
+  count_allocations(true);
+  void* p = ::operator new(64);  // a call, which the compiler may not elide
+  std::string s(100, 'x');       // and an allocation inside the standard library
+  count_allocations(false);
+  ::operator delete(p);
+  EXPECT_EQ(allocations(), 2);  // the counter works, so zero below means zero
 }
 
 TEST(Allocation, SteppingAGraphAllocatesNothing) {
@@ -57,15 +43,14 @@ blocks:
   pneuma::Logger log(pneuma::log_columns(*g, d), g->tick_ns(), 1, sink, pneuma::FullPolicy::wait, 1 << 12);
   log.start();
   g->activate();
-  g_allocs = 0;
-  g_counting = true;
+  count_allocations(true);
   for (std::int64_t n = 0; n < 20000; ++n) {
     g->tick();
     log.sample(n);
   }
-  g_counting = false;
+  count_allocations(false);
   log.stop();
-  EXPECT_EQ(g_allocs, 0);
+  EXPECT_EQ(allocations(), 0);
   EXPECT_EQ(sink.t.size(), 20000u);
 }
 
