@@ -62,4 +62,21 @@ inline ImpedanceSettings read_settings(Config& c, ImpedancePorts& ports, const c
   return s;
 }
 
+/// One tick of an impedance model on its ports; keeps Δx' (m) in `dx_m` for handover.
+template <class Model>
+void step_on_ports(Model& model, ImpedancePorts& p, double& dx_m) {
+  const int a = p.axis;
+  const StepResult r = model.step(p.x_p[a], p.x[a], *p.force, *p.force_ref, *p.contact);
+  dx_m = r.dx;
+  p.write(r);
+}
+
+/// Hot-swap from an impedance controller of another type (one without the state entry
+/// `own`, which a same-type swap has already copied): start at rest at its Δx' ("dx_m").
+template <class Model>
+void start_from_other(Model& model, const Block& from, std::string_view own, std::size_t own_size) {
+  if (from.state(own).size() == own_size) return;
+  if (const auto dx = from.state("dx_m"); dx.size() == 1) model.start_from(dx[0]);
+}
+
 }  // namespace pneuma::impedance

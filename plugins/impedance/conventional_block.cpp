@@ -43,17 +43,9 @@ class ConventionalBlock final : public Block {
     model_.reset();
     dx_m_ = 0.0;
   }
-  void step(const Tick&) override {
-    const int a = ports_.axis;
-    const StepResult r = model_.step(ports_.x_p[a], ports_.x[a], *ports_.force, *ports_.force_ref, *ports_.contact);
-    dx_m_ = r.dx;
-    ports_.write(r);
-  }
+  void step(const Tick&) override { step_on_ports(model_, ports_, dx_m_); }
   /// Bumpless from another impedance controller: start the element at rest at its Δx'.
-  void handover(const Block& from) override {
-    if (from.state("conv_element").size() == 2) return;  // same type: copied by name
-    if (const auto dx = from.state("dx_m"); dx.size() == 1) model_.start_from(dx[0]);
-  }
+  void handover(const Block& from) override { start_from_other(model_, from, "conv_element", 2); }
 
  private:
   ImpedancePorts ports_;

@@ -73,18 +73,12 @@ class HammersteinBlock final : public Block {
     dx_m_ = 0.0;
   }
   void step(const Tick&) override {
-    const int a = ports_.axis;
-    const StepResult r = model_.step(ports_.x_p[a], ports_.x[a], *ports_.force, *ports_.force_ref, *ports_.contact);
-    dx_m_ = r.dx;
-    ports_.write(r);
+    step_on_ports(model_, ports_, dx_m_);
     for (int i = 0; i < 4; ++i) alpha_[i] = model_.alpha()[i];
   }
   /// Bumpless from the conventional controller (DESIGN: HA starts from its Δx' and x_r,
   /// α = α0, the conventional model): the element starts at rest at that Δx'.
-  void handover(const Block& from) override {
-    if (from.state("alpha").size() == 4) return;  // another HA: copied by name
-    if (const auto dx = from.state("dx_m"); dx.size() == 1) model_.start_from(dx[0]);
-  }
+  void handover(const Block& from) override { start_from_other(model_, from, "alpha", 4); }
 
  private:
   ImpedancePorts ports_;
