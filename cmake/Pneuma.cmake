@@ -20,6 +20,13 @@ function(pneuma_add_plugin name)
   set_property(GLOBAL APPEND PROPERTY PNEUMA_PLUGINS pneuma_${name})
 endfunction()
 
+# pneuma_plugin_visibility(TARGET): the plugin rules (hidden visibility, -fno-gnu-unique)
+# for a static library that is linked into a plugin, so that the plugin stays unloadable.
+function(pneuma_plugin_visibility target)
+  target_compile_options(${target} PRIVATE -fno-gnu-unique)
+  set_target_properties(${target} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endfunction()
+
 # pneuma_add_test(NAME SOURCES file... [LIBS target...] [LABELS label...] [SERIAL])
 # A GoogleTest executable registered with ctest (one ctest entry per test case). SERIAL:
 # its cases never run beside other tests (wall-clock tests on a shared 2-core machine).

@@ -349,12 +349,7 @@ FitResult fit_environment(const std::vector<Experiment>& data, const EnvOptions&
   }
   std::vector<double> res(ye.size());
   for (std::size_t i = 0; i < ye.size(); ++i) res[i] = ye[i] - me[i];
-  r.fit_estimation = fit_percent(ye, me);
-  r.fit_validation = yv.empty() ? kNaN : fit_percent(yv, mv);
-  r.n_estimation = ye.size();
-  r.n_validation = yv.size();
-  r.residual_std = rms(res);
-  r.whiteness = residual_whiteness(res, o.control.acf_lags);
+  set_fit_quality(r, ye, me, yv, mv, res, o.control.acf_lags);
   r.extra.emplace_back("contact_threshold_n", thr);
   r.extra.emplace_back("contact_samples", static_cast<double>(contact.size()));
   for (int j = 0; j < nk && nk > 1; ++j) r.extra.emplace_back("knot_t[" + std::to_string(j) + "]", model.knot_t[j]);

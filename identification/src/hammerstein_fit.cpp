@@ -277,12 +277,7 @@ FitResult fit_hammerstein(const std::vector<Experiment>& data, const Hammerstein
     }
     r.traces.push_back(std::move(tr));
   }
-  r.fit_estimation = fit_percent(ye, me);
-  r.fit_validation = yv.empty() ? kNaN : fit_percent(yv, mv);
-  r.n_estimation = ye.size();
-  r.n_validation = yv.size();
-  r.residual_std = rms(res);
-  r.whiteness = residual_whiteness(res, o.control.acf_lags);
+  set_fit_quality(r, ye, me, yv, mv, res, o.control.acf_lags);
   double fmin = 1e300, fmax = -1e300;
   for (const auto& p : parts)
     for (double f : p.u) {

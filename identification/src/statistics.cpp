@@ -1,5 +1,7 @@
 #include "pneuma/ident/statistics.hpp"
 
+#include "pneuma/ident/result.hpp"
+
 #include <cmath>
 
 namespace pneuma::ident {
@@ -42,6 +44,17 @@ Whiteness residual_whiteness(std::span<const double> e, int max_lag) {
   w.band = 2.576 / std::sqrt(static_cast<double>(n));
   for (int k = 1; k <= lags; ++k) w.outside += std::abs(w.acf[k]) > w.band ? 1 : 0;
   return w;
+}
+
+void set_fit_quality(FitResult& r, std::span<const double> y_est, std::span<const double> m_est,
+                     std::span<const double> y_val, std::span<const double> m_val,
+                     std::span<const double> residual, int acf_lags) {
+  r.fit_estimation = fit_percent(y_est, m_est);
+  r.fit_validation = y_val.empty() ? kNaN : fit_percent(y_val, m_val);
+  r.n_estimation = y_est.size();
+  r.n_validation = y_val.size();
+  r.residual_std = rms(residual);
+  r.whiteness = residual_whiteness(residual, acf_lags);
 }
 
 }  // namespace pneuma::ident

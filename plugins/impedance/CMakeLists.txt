@@ -9,9 +9,7 @@ add_library(pneuma_impedance_model STATIC
   hammerstein_impedance.cpp)
 target_include_directories(pneuma_impedance_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pneuma_impedance_model PUBLIC Eigen3::Eigen)
-# Linked into a plugin: same visibility rules as the plugin itself (DESIGN.md §3).
-target_compile_options(pneuma_impedance_model PRIVATE -fno-gnu-unique)
-set_target_properties(pneuma_impedance_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pneuma_plugin_visibility(pneuma_impedance_model)
 
 pneuma_add_plugin(impedance
   SOURCES plugin.cpp conventional_block.cpp hammerstein_block.cpp judger_block.cpp

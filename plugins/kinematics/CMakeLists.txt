@@ -2,8 +2,7 @@
 add_library(pneuma_kinematics_model STATIC wrist_kinematics.cpp)
 target_include_directories(pneuma_kinematics_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pneuma_kinematics_model PUBLIC Eigen3::Eigen)
-target_compile_options(pneuma_kinematics_model PRIVATE -fno-gnu-unique)
-set_target_properties(pneuma_kinematics_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pneuma_plugin_visibility(pneuma_kinematics_model)
 
 pneuma_add_plugin(kinematics SOURCES plugin.cpp forward_block.cpp inverse_block.cpp LIBS pneuma_kinematics_model)
 

@@ -2,8 +2,7 @@
 # the framework (unit tests and the benchmark link it).
 add_library(pneuma_mfac_model STATIC psa_mfac.cpp)
 target_include_directories(pneuma_mfac_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(pneuma_mfac_model PRIVATE -fno-gnu-unique)
-set_target_properties(pneuma_mfac_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pneuma_plugin_visibility(pneuma_mfac_model)
 
 pneuma_add_plugin(mfac SOURCES mfac_block.cpp LIBS pneuma_mfac_model)
 

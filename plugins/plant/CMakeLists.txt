@@ -9,9 +9,7 @@ add_library(pneuma_plant_model STATIC
   model/wrist.cpp)
 target_include_directories(pneuma_plant_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(pneuma_plant_model PUBLIC Eigen3::Eigen pneuma_api)
-# Linked into a plugin: same visibility rules as the plugin itself (DESIGN.md §3).
-target_compile_options(pneuma_plant_model PRIVATE -fno-gnu-unique)
-set_target_properties(pneuma_plant_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pneuma_plugin_visibility(pneuma_plant_model)
 
 pneuma_add_plugin(plant
   SOURCES plugin.cpp env_config.cpp wrist_block.cpp servo_block.cpp

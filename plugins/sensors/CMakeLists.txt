@@ -2,7 +2,6 @@
 add_library(pneuma_sensors_model STATIC model/ft_sensor.cpp)
 target_include_directories(pneuma_sensors_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(pneuma_sensors_model PUBLIC pneuma_api)
-target_compile_options(pneuma_sensors_model PRIVATE -fno-gnu-unique)
-set_target_properties(pneuma_sensors_model PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pneuma_plugin_visibility(pneuma_sensors_model)
 
 pneuma_add_plugin(sensors SOURCES plugin.cpp angle_block.cpp ft_block.cpp LIBS pneuma_sensors_model)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <limits>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -52,5 +53,12 @@ struct FitResult {
 
   const Parameter& param(const std::string& name) const;
 };
+
+/// Fills the fit-quality fields of `r`: fit % on estimation (y_est vs m_est) and
+/// validation (y_val vs m_val, NaN when empty), sample counts, the residual's RMS and
+/// its whiteness over `acf_lags` lags.
+void set_fit_quality(FitResult& r, std::span<const double> y_est, std::span<const double> m_est,
+                     std::span<const double> y_val, std::span<const double> m_val,
+                     std::span<const double> residual, int acf_lags);
 
 }  // namespace pneuma::ident
