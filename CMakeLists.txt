@@ -36,6 +36,7 @@ if(PNEUMA_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(model)
 
 file(GLOB plugin_lists CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/*/CMakeLists.txt)
 list(SORT plugin_lists)

@@ -8,7 +8,7 @@ add_library(pneuma_plant_model STATIC
   model/servo.cpp
   model/wrist.cpp)
 target_include_directories(pneuma_plant_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(pneuma_plant_model PUBLIC Eigen3::Eigen pneuma_api)
+target_link_libraries(pneuma_plant_model PUBLIC Eigen3::Eigen pneuma_api pneuma_model)
 pneuma_plugin_visibility(pneuma_plant_model)
 
 pneuma_add_plugin(plant

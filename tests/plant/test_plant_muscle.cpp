@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "plant/model/muscle.hpp"
+#include "plant/model/pneumatics.hpp"
 
 using pneuma::plant::Muscle;
 using pneuma::plant::MuscleParams;

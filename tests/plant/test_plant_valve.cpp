@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "plant/model/valve_flow.hpp"
+#include "plant/model/pneumatics.hpp"
 #include "plant/model/valve_timing.hpp"
 
 using namespace pneuma::plant;

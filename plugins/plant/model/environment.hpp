@@ -27,7 +27,7 @@
 #include <string_view>
 
 #include "pneuma/random.hpp"
-#include "plant/model/geometry.hpp"
+#include "plant/model/pneumatics.hpp"
 
 namespace pneuma::plant {
 

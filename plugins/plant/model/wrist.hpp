@@ -21,9 +21,8 @@
 
 #include <Eigen/Core>
 
-#include "plant/model/chamber.hpp"
 #include "plant/model/environment.hpp"
-#include "plant/model/muscle.hpp"
+#include "plant/model/pneumatics.hpp"
 #include "plant/model/valve_timing.hpp"
 
 namespace pneuma::plant {

@@ -1,6 +1,6 @@
 // Antagonistic mapping: a signed command per axis to the duties of the 8 valves.
 //
-// Geometry (eq. 22, plugins/plant/model/geometry.hpp): muscle 2 raises θ_X, muscle 4
+// Geometry (eq. 22, model/include/pneuma/model/geometry.hpp): muscle 2 raises θ_X, muscle 4
 // raises θ_Y; muscles 1 and 3 lower them. With u_a ∈ [−1, 1] (positive = increase θ_a):
 //   d_agonist = clamp(c0 + g u, 0, 1),  d_antagonist = clamp(c0 − g u, 0, 1)
 // and complementary PWM per muscle: inlet duty d, exhaust duty 1 − d. The chamber then

@@ -14,7 +14,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace pneuma::plant {
+namespace pneuma::model {
 
 struct MuscleParams {
   double alpha0_rad = 28.0 * std::numbers::pi / 180.0;  ///< braid angle at rest (DESIGN §5)
@@ -73,4 +73,4 @@ struct Muscle {
   }
 };
 
-}  // namespace pneuma::plant
+}  // namespace pneuma::model

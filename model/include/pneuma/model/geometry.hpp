@@ -19,7 +19,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace pneuma::plant {
+namespace pneuma::model {
 
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
@@ -66,4 +66,4 @@ inline EndEffector end_effector(double sx, double cx, double sy, double cy, doub
   return e;
 }
 
-}  // namespace pneuma::plant
+}  // namespace pneuma::model

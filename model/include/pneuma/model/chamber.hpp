@@ -8,9 +8,9 @@
 // state: T = the supply temperature in both the flow and the pressure equations.
 #pragma once
 
-#include "plant/model/valve_flow.hpp"
+#include "pneuma/model/valve_flow.hpp"
 
-namespace pneuma::plant {
+namespace pneuma::model {
 
 struct PneumaticParams {
   double supply_gauge_pa = 4e5;  ///< paper §V: FRL "about 4 bar" (gauge)
@@ -55,4 +55,4 @@ struct Chamber {
   }
 };
 
-}  // namespace pneuma::plant
+}  // namespace pneuma::model

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-namespace pneuma::plant {
+namespace pneuma::model {
 
 inline constexpr double kGasConstant = 287.05;  ///< J/(kg·K), dry air
 inline constexpr double kRho0 = 1.185;          ///< kg/m³ at ANR reference conditions
@@ -67,4 +67,4 @@ struct ValveFlow {
   }
 };
 
-}  // namespace pneuma::plant
+}  // namespace pneuma::model
