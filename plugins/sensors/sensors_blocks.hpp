@@ -7,5 +7,6 @@ namespace pneuma::sensors {
 
 void register_angle(Registry& r);
 void register_ft(Registry& r);
+void register_pressure(Registry& r);
 
 }  // namespace pneuma::sensors

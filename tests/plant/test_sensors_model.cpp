@@ -100,3 +100,69 @@ TEST(SensorsFt, DelayInTicks) {
     EXPECT_EQ(out, k < 3 ? 0.0 : static_cast<double>(k + 1 - 3)) << k;
   }
 }
+
+// ---- sensors.pressure: gauge transducer with lag, offset, noise and quantization ----
+#include "sensors/model/pressure_sensor.hpp"
+
+namespace {
+PressureParams exact_pressure() {
+  PressureParams p;
+  p.resolution_pa = 0.0;
+  return p;
+}
+std::array<double, 4> all(double v) { return {v, v, v, v}; }
+}  // namespace
+
+TEST(SensorsPressure, ReadsGaugeAtTheFirstSampleAndQuantizesToTheTenBitStep) {
+  PressureParams p;  // 12.2 mbar step: 10 bar over 0.5–4.5 V of a 5 V, 10-bit ADC
+  EXPECT_NEAR(p.resolution_pa, 10e5 / 819.2, 1e-9);
+  PressureSensor s;
+  s.configure(p, 1e-3, 7);
+  const auto m = s.measure(all(101325.0 + 2.5e5));
+  const double code = std::nearbyint(2.5e5 / p.resolution_pa);
+  for (double v : m) EXPECT_DOUBLE_EQ(v, code * p.resolution_pa);
+  EXPECT_LE(std::abs(m[0] - 2.5e5), 0.5 * p.resolution_pa);
+}
+
+TEST(SensorsPressure, FirstOrderLagIsTheExactDiscretisation) {
+  PressureParams p = exact_pressure();
+  p.lag_s = 0.005;
+  PressureSensor s;
+  s.configure(p, 1e-3, 1);
+  s.measure(all(101325.0));  // starts at 0 bar gauge
+  double y = 0.0;
+  for (int k = 1; k <= 20; ++k) {
+    y = s.measure(all(101325.0 + 1e5))[2];
+    // step response of τẏ + y = u sampled at T: 1 − e^(−kT/τ)
+    EXPECT_NEAR(y, 1e5 * (1.0 - std::exp(-k * 1e-3 / 0.005)), 1e-6) << k;
+  }
+}
+
+TEST(SensorsPressure, OffsetAndClampAtZeroAndFullScale) {
+  PressureParams p = exact_pressure();
+  p.offset_pa = {1000.0, -2000.0, 0.0, 0.0};
+  PressureSensor s;
+  s.configure(p, 1e-3, 1);
+  const auto m = s.measure({101325.0 + 5e4, 101325.0 + 1000.0, 50000.0, 101325.0 + 20e5});
+  EXPECT_DOUBLE_EQ(m[0], 5e4 + 1000.0);
+  EXPECT_DOUBLE_EQ(m[1], 0.0);   // −1000 Pa clamps at the transducer's zero
+  EXPECT_DOUBLE_EQ(m[2], 0.0);   // below atmosphere
+  EXPECT_DOUBLE_EQ(m[3], 10e5);  // above full scale
+}
+
+TEST(SensorsPressure, NoiseHasTheConfiguredStdAndRepeatsWithTheSeed) {
+  PressureParams p = exact_pressure();
+  p.noise_std_pa = 500.0;
+  PressureSensor a, b;
+  a.configure(p, 1e-3, 42);
+  b.configure(p, 1e-3, 42);
+  double s2 = 0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const auto x = a.measure(all(101325.0 + 3e5));
+    const auto y = b.measure(all(101325.0 + 3e5));
+    ASSERT_EQ(x, y);
+    s2 += (x[1] - 3e5) * (x[1] - 3e5);
+  }
+  EXPECT_NEAR(std::sqrt(s2 / n), 500.0, 15.0);
+}
