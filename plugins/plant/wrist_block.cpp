@@ -12,6 +12,7 @@
 //                          (read in update(): no output depends on it within the tick)
 // Outputs theta   double[2] rad   [θ_X, θ_Y]      omega   double[2] rad/s
 //         pressure double[4] Pa absolute          length  double[4] m (muscle lengths)
+//         air     double kg: supply air used since the start (÷ 1.185 kg/m³: ANR normal volume)
 //         wrench  double[6] N, N·m  [Fx, Fy, Fz, Tx, Ty, Tz]: environment on the end effector,
 //                 torque about the joint centre (Ty = −F·R in the paper's case)
 //         force   double N ≥ 0 (the paper's F)    penetration double m ≥ 0
@@ -133,9 +134,10 @@ class WristBlock final : public Block {
     c.output("omega", omega_, {.size = 2, .unit = "rad/s", .doc = "joint rates", .depends_on = from_state});
     c.output("pressure", pressure_, {.size = 4, .unit = "Pa", .doc = "chamber pressures, absolute", .depends_on = from_state});
     c.output("length", length_, {.size = 4, .unit = "m", .doc = "muscle lengths (eq. 22)", .depends_on = from_state});
+    c.output("air", air_, {.unit = "kg", .doc = "supply air used since the start (Σ inlet mass flow)", .depends_on = from_state});
     declare_contact_outputs(c, ports_);
     c.state("x", {model_.state().data(), static_cast<std::size_t>(WristModel::kN)},
-            "θ_X, θ_Y, ω_X, ω_Y, p1..p4, environment u, u̇");
+            "θ_X, θ_Y, ω_X, ω_Y, p1..p4, environment u, u̇, air used");
     c.use_update();
   }
   void activate() override { model_.reset(); }
@@ -149,6 +151,7 @@ class WristBlock final : public Block {
       pressure_[i] = o.pressure_pa[i];
       length_[i] = o.length_m[i];
     }
+    air_ = o.air_kg;
     write_contact_outputs(ports_, o.contact);
   }
   void update(const Tick&) override {
@@ -162,7 +165,7 @@ class WristBlock final : public Block {
   WristModel model_;
   int substeps_ = 2;
   Input<bool> valves_;
-  Output<double> theta_, omega_, pressure_, length_;
+  Output<double> theta_, omega_, pressure_, length_, air_;
   ContactPorts ports_;
 };
 

@@ -163,3 +163,26 @@ TEST(PlantWrist, SameCommandsGiveBitIdenticalStates) {
   }
   for (int i = 0; i < WristModel::kN; ++i) EXPECT_EQ(a.state()[i], b.state()[i]);
 }
+
+TEST(PlantWrist, AirUsedIsTheMassThatRaisedTheBlockedChambersPressure) {
+  // Locked joint (isochoric chambers), inlets open for 0.2 s: ṗ = n_fill R T ṁ / V while
+  // filling, so the supply's mass is Σ V_i (p_i − p_i0) / (n_fill R T); no air while venting.
+  WristParams p = locked();
+  WristModel w;
+  w.configure(p, no_environment(), kSubstep, 1);
+  const auto v = [&](int i) {
+    const auto l = w.lengths(w.state());
+    return w.muscle(i).volume(w.muscle(i).contraction(l[i]));
+  };
+  const double rt = kGasConstant * p.gas.temperature_k;
+  for (int tick = 0; tick < 200; ++tick) w.advance({true, false, true, false, true, false, true, false}, 10);
+  double expected = 0.0;
+  for (int i = 0; i < 4; ++i) expected += v(i) * (w.state()[4 + i] - p.p0_pa[i]) / (p.gas.n_fill * rt);
+  EXPECT_GT(expected, 1e-4);
+  EXPECT_NEAR(w.outputs().air_kg, expected, 1e-9 * expected);
+  const WristModel::Valves vent{false, true, false, true, false, true, false, true};
+  for (int tick = 0; tick < 11; ++tick) w.advance(vent, 10);  // the inlets close 10 ms after the command
+  const double filled = w.outputs().air_kg;
+  for (int tick = 0; tick < 100; ++tick) w.advance(vent, 10);
+  EXPECT_EQ(w.outputs().air_kg, filled);
+}

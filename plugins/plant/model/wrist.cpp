@@ -67,6 +67,7 @@ WristModel::State WristModel::derivative(const State& x, const Valves& open, con
   const double r[2] = {p_.geometry.r_x_m, p_.geometry.r_y_m};
 
   Vec2 tau(0.0, 0.0);
+  double air = 0.0;
   for (int i = 0; i < 4; ++i) {
     const int a = i / 2;
     const Muscle& m = muscles_[i];
@@ -80,7 +81,9 @@ WristModel::State WristModel::derivative(const State& x, const Valves& open, con
     tau[a] -= tension * ml.dl_dtheta_m;
     const double v = m.volume(eps);
     dx[4 + i] = chamber_.dpdt(x[4 + i], v, m.dvolume_deps(eps) * eps_dot, open[2 * i], open[2 * i + 1]);
+    if (open[2 * i]) air += chamber_.inlet.mass_flow(chamber_.supply_pa, x[4 + i]);
   }
+  dx[10] = air;
 
   const EndEffector ee = end_effector(sx, cx, sy, cy, j.lever_m);
   tau += grav_scale_ * (ee.jac.transpose() * j.gravity);
@@ -131,6 +134,7 @@ WristOutputs WristModel::outputs() {
   o.omega = x_.segment<2>(2);
   o.length_m = lengths(x_);
   for (int i = 0; i < 4; ++i) o.pressure_pa[i] = x_[4 + i];
+  o.air_kg = x_[10];
   o.contact = env_.report(o.theta, o.omega, x_[8], x_[9], static_cast<double>(n_) * h_);
   return o;
 }

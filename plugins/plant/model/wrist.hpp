@@ -1,7 +1,7 @@
 // The pneumatic-muscle wrist: 4 muscles in two antagonistic pairs, 8 valves, 2 joints
 // and the environment, integrated with fixed-step RK4 (DESIGN.md §5).
 //
-// State x = [θ_X, θ_Y, ω_X, ω_Y, p1..p4 (absolute), u, u̇ (environment surface)].
+// State x = [θ_X, θ_Y, ω_X, ω_Y, p1..p4 (absolute), u, u̇ (environment surface), m_air].
 //   muscle i:   L_i, dL_i/dθ from eq. 22 (geometry.hpp); ε_i = 1 − L_i/L_n,
 //               L_n = L0_i / (1 − ε_pre) (the muscles are installed pre-contracted)
 //   tension     T_i = max(0, F_TL(ε_i, p_i − p_atm) + μ_b π r0² p_g sat(L̇_i / (r ω_s)))
@@ -10,6 +10,7 @@
 //                        + τ_limit + τ_contact
 //   gravity     τ_g = (l_c / R) Jᵀ(θ) m g   (centre of mass on the lever at l_c)
 //   end stop    |θ_a| > θ_lim: τ = −k_l (θ − ±θ_lim) − c_l ω, never pulling
+//   air         ṁ_air = Σ ṁ_inlet,i: the supply's mass flow, integrated with the rest
 // The axes are treated as two independent 1-DOF joints of inertia J each (no gimbal
 // coupling of the inertia); gravity and plane contact act through the full Jacobian.
 // Valve edges take effect at substep boundaries after their delays (valve_timing.hpp).
@@ -62,12 +63,13 @@ struct WristParams {
 struct WristOutputs {
   Vec2 theta{0, 0}, omega{0, 0};
   std::array<double, 4> pressure_pa{}, length_m{};
+  double air_kg = 0;  ///< supply air used since the start
   ContactReport contact;
 };
 
 class WristModel {
  public:
-  static constexpr int kN = 10;
+  static constexpr int kN = 11;
   using State = Eigen::Matrix<double, kN, 1>;
   using Valves = std::array<bool, 8>;
 
