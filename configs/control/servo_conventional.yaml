@@ -14,7 +14,7 @@ blocks:
   judge:
     type: impedance.judger
     params: {mode: working, enter: 0.2N}
-    inputs: {force: servo.force, x_p: fk_plan.s, x_r: imp.x_r}
+    inputs: {force: servo.force, x_p: fk_plan.s, x: fk.s, x_r: imp.x_r}
   imp:
     type: impedance.conventional
     params: {K_d: 10N/mm, C_d: 0, M_d: 0, law: measured}

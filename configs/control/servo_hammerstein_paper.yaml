@@ -10,7 +10,7 @@ blocks:
   plan:    {type: trajectory.joint, params: {shape: sine, amplitude: 20deg, omega: 0.5235987755982988}}
   fk_plan: {type: kinematics.forward, inputs: {theta: plan.theta}}
   fk:      {type: kinematics.forward, inputs: {theta: servo.theta}}
-  judge:   {type: impedance.judger, params: {mode: paper}, inputs: {force: servo.force, x_p: fk_plan.s, x_r: imp.x_r}}
+  judge:   {type: impedance.judger, params: {mode: paper}, inputs: {force: servo.force, x_p: fk_plan.s, x: fk.s, x_r: imp.x_r}}
   imp:
     type: impedance.hammerstein
     params: {mode: paper, length_unit: mm, K_d: 1N/mm, C_d: 1N*s/mm, M_d: 1N*s^2/mm, gamma_rule: eq26}

@@ -1,13 +1,18 @@
 // impedance.judger — the contact judger: which branch of eq. (7) applies.
 //   mode paper:   contact ⇔ F ≠ 0 (as printed).
-//   mode working (default): latched (DESIGN.md §4.2): enter when F > enter; leave when
-//                 the plan retreats behind the reference, d·(x_p − x_r) < −leave_margin.
-// Inputs:  force N (F >= 0), x_p double[2] m (planned arc lengths), x_r double[2] m (the
-//          impedance controller's output; read after the tick, used on the next one, so
-//          the judger ↔ impedance loop has its delay here).
-// Outputs: contact bool (depends on force and x_p in the same tick).
+//   mode working (default): latched (DESIGN.md §4.2, contact_judger.hpp): enter when
+//                 F > enter while the plan is not retreating, remembering x and x_p there;
+//                 leave when the plan is behind both its entry point and the end effector
+//                 (by leave_margin), or when nothing is felt and the reference has fallen
+//                 behind the entry point: F < release and d·(x_r − x_in) < −leave_margin.
+// Inputs:  force N (F >= 0), x_p double[2] m (planned arc lengths), x double[2] m
+//          (measured arc lengths), x_r double[2] m (the impedance controller's output;
+//          read after the tick, used on the next one, so the judger ↔ impedance loop has
+//          its delay here).
+// Outputs: contact bool (depends on force, x_p and x in the same tick).
 // Params:  mode working|paper; enter N (default 0.2 N, > 0: above the sensor noise);
-//          leave_margin m (>= 0, default 0); axis 0|1 (default 1 = θ_Y); direction ±1.
+//          release N (default enter/2, <= enter); leave_margin m (>= 0, default 0);
+//          axis 0|1 (default 1 = θ_Y); direction ±1.
 #include "blocks.hpp"
 #include "contact_judger.hpp"
 #include "pneuma/block.hpp"
@@ -22,19 +27,25 @@ class JudgerBlock final : public Block {
     const bool paper = c.choice("mode", {.def = "working", .choices = {"working", "paper"},
                                          .doc = "paper: F ≠ 0; working: latched with hysteresis"}) == "paper";
     const double enter = c.real("enter", {.def = 0.2, .unit = "N", .min = 0.0, .doc = "force that enters contact"});
+    const double release = c.real("release", {.def = 0.5 * enter, .unit = "N", .min = 0.0,
+                                              .doc = "below this force the surface may be gone (<= enter)"});
     const double leave = c.real("leave_margin", {.def = 0.0, .unit = "m", .min = 0.0,
-                                                 .doc = "how far the plan must fall behind x_r to leave"});
+                                                 .doc = "how far behind x (plan) or the entry point (x_r) to leave"});
     axis_ = static_cast<int>(c.integer("axis", {.def = 1, .min = 0, .max = 1, .doc = "contact axis: 0 = θ_X, 1 = θ_Y"}));
     const auto d = c.integer("direction", {.def = 1, .min = -1, .max = 1, .doc = "+1: pushing along +s raises F"});
     if (d == 0) c.error("parameter 'direction' must be +1 or -1");
-    judger_ = ContactJudger(paper ? ContactJudger::Mode::paper : ContactJudger::Mode::working, enter, leave,
+    if (release > enter) c.error("parameter 'release' must not exceed 'enter'");
+    judger_ = ContactJudger(paper ? ContactJudger::Mode::paper : ContactJudger::Mode::working, enter, release, leave,
                             static_cast<double>(d));
     c.input("force", force_, {.unit = "N", .doc = "contact force F >= 0"});
     c.input("x_p", x_p_, {.size = 2, .unit = "m", .doc = "planned arc lengths"});
+    c.input("x", x_, {.size = 2, .unit = "m", .doc = "measured arc lengths"});
     c.input("x_r", x_r_, {.size = 2, .unit = "m", .doc = "impedance reference (previous tick)"});
-    c.output("contact", contact_, {.doc = "in contact", .depends_on = std::vector<std::string>{"force", "x_p"}});
+    c.output("contact", contact_,
+             {.doc = "in contact", .depends_on = std::vector<std::string>{"force", "x_p", "x"}});
     c.state("x_r_prev", {&x_r_prev_, 1}, "x_r along the contact axis, previous tick (m)");
     c.state("latched", {&latched_, 1}, "1 while in contact");
+    c.state("positions", judger_.positions(), "x and x_p where contact was entered, x_p of the previous tick (m)");
     c.use_update();
   }
   void activate() override {
@@ -48,9 +59,9 @@ class JudgerBlock final : public Block {
     first_ = false;
   }
   void step(const Tick&) override {
-    // Before any reference exists, take the plan itself (no retreat).
+    // Before any reference exists, take the plan itself.
     const double xr = first_ ? x_p_[axis_] : x_r_prev_;
-    contact_ = judger_.step(*force_, x_p_[axis_], xr);
+    contact_ = judger_.step(*force_, x_p_[axis_], x_[axis_], xr);
     latched_ = judger_.contact() ? 1.0 : 0.0;
   }
   void update(const Tick&) override {
@@ -63,7 +74,7 @@ class JudgerBlock final : public Block {
   int axis_ = 1;
   double x_r_prev_ = 0.0, latched_ = 0.0;
   bool first_ = true;
-  Input<double> force_, x_p_, x_r_;
+  Input<double> force_, x_p_, x_, x_r_;
   Output<bool> contact_;
 };
 

@@ -1,6 +1,6 @@
 # Controllers: one test per equation (models only) and graph-level tests (blocks + plant).
 pneuma_add_test(test_control
-  SOURCES test_lyapunov.cpp test_linear_element.cpp test_hammerstein_law.cpp test_impedance.cpp
+  SOURCES test_lyapunov.cpp test_linear_element.cpp test_hammerstein_law.cpp test_impedance.cpp test_judger.cpp
           test_psa_mfac.cpp test_kinematics.cpp test_trajectory.cpp test_supervisor.cpp
   LIBS pneuma_impedance_model pneuma_mfac_model pneuma_kinematics_model pneuma_trajectory_model
        pneuma_safety_model

@@ -20,7 +20,7 @@ duration: 6s
 blocks:
   plan:    {type: trajectory.joint, params: {shape: sine, amplitude: 20deg, omega: 0.5235987755982988}}
   fk_plan: {type: kinematics.forward, inputs: {theta: plan.theta}}
-  judge:   {type: impedance.judger, params: {enter: 0.2N}, inputs: {force: env.y, x_p: fk_plan.s, x_r: imp.x_r}}
+  judge:   {type: impedance.judger, params: {enter: 0.2N}, inputs: {force: env.y, x_p: fk_plan.s, x: servo.y, x_r: imp.x_r}}
   imp:     {type: {{type}}, params: {{params}},
             inputs: {x_p: fk_plan.s, x: servo.y, force: env.y, force_ref: {{fr}}, contact: judge.contact}}
   ik:      {type: kinematics.inverse, inputs: {s: imp.x_r}}

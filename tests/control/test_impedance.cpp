@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "contact_judger.hpp"
 #include "conventional_impedance.hpp"
 #include "hammerstein_impedance.hpp"
 
@@ -130,25 +129,4 @@ TEST(Eq20, HammersteinPaperModeStepIsEq20ThenEq21) {
   EXPECT_EQ(ha.alpha()[0], 0.0);
   EXPECT_EQ(ha.alpha()[1], 0.0);
   EXPECT_EQ(ha.alpha()[3], 0.0);
-}
-
-TEST(ContactJudger, PaperFormIsFNotZeroAndChattersWhileLatchedFormHolds) {
-  imp::ContactJudger paper(imp::ContactJudger::Mode::paper, 0.1, 0, 1);
-  imp::ContactJudger latched(imp::ContactJudger::Mode::working, 0.1, 0, 1);
-  EXPECT_FALSE(paper.step(0.0, 0.01, 0.0));
-  EXPECT_TRUE(paper.step(1e-9, 0.01, 0.0));
-  EXPECT_FALSE(latched.step(0.05, 0.01, 0.01));  // below the 0.1 N threshold
-  EXPECT_TRUE(latched.step(0.2, 0.01, 0.01));    // enters
-  EXPECT_FALSE(paper.step(0.0, 0.01, 0.009));    // F = 0 on the surface: paper releases
-  EXPECT_TRUE(latched.step(0.0, 0.01, 0.009));   // plan ahead of x_r: stays
-  EXPECT_TRUE(latched.step(0.0, 0.009, 0.009));  // level: stays
-  EXPECT_FALSE(latched.step(3.0, 0.0089, 0.009));  // plan behind x_r: leaves, even at 3 N
-  EXPECT_FALSE(latched.step(0.05, 0.0089, 0.0089));
-}
-
-TEST(ContactJudger, LeaveMarginAndNegativeDirection) {
-  imp::ContactJudger j(imp::ContactJudger::Mode::working, 0.1, 1e-4, -1);
-  EXPECT_TRUE(j.step(1.0, -0.01, -0.01));
-  EXPECT_TRUE(j.step(1.0, -0.00995, -0.01));  // 50 µm behind: within the margin
-  EXPECT_FALSE(j.step(1.0, -0.0098, -0.01));  // 200 µm behind along d = −1
 }

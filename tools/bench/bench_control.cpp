@@ -30,7 +30,7 @@ blocks:
   pen:     {type: basic.sum, params: {signs: "+-"}, inputs: {u1: "fk.s[1]", u2: 0.015056827277668602}}
   stiff:   {type: basic.gain, params: {k: 10000}, inputs: {u: pen.y}}
   env:     {type: basic.saturation, params: {lower: 0, upper: 1e9}, inputs: {u: stiff.y}}
-  judge:   {type: impedance.judger, inputs: {force: env.y, x_p: fk_plan.s, x_r: imp.x_r}}
+  judge:   {type: impedance.judger, inputs: {force: env.y, x_p: fk_plan.s, x: fk.s, x_r: imp.x_r}}
   imp:     {type: impedance.hammerstein, params: {gamma_scale: 1e6},
             inputs: {x_p: fk_plan.s, x: fk.s, force: env.y, force_ref: 3, contact: judge.contact}}
   ik:      {type: kinematics.inverse, inputs: {s: imp.x_r}}
@@ -45,7 +45,7 @@ namespace kin = pneuma::kinematics;
 struct HandChain {
   pneuma::trajectory::ShapeParams plan{.shape = pneuma::trajectory::Shape::sine, .amplitude = 20 * M_PI / 180,
                                        .omega = M_PI / 6};
-  imp::ContactJudger judger{imp::ContactJudger::Mode::working, 0.2, 0.0, 1.0};
+  imp::ContactJudger judger{imp::ContactJudger::Mode::working, 0.2, 0.1, 0.0, 1.0};
   imp::HammersteinImpedance ha;
   kin::MuscleGeometry geo;
   pneuma::mfac::PsaMfac mfac[2];
@@ -72,7 +72,7 @@ struct HandChain {
     const Eigen::Vector3d x_meas = kin::forward_position(theta, 0.1);
     const Eigen::Vector2d s = kin::arc_length(theta, 0.1);
     const double f = std::clamp(10000 * (s[1] - 0.015056827277668602), 0.0, 1e9);
-    const bool contact = judger.step(f, s_p[1], first ? s_p[1] : x_r_prev);
+    const bool contact = judger.step(f, s_p[1], s[1], first ? s_p[1] : x_r_prev);
     const imp::StepResult r = ha.step(s_p[1], s[1], f, 3.0, contact);
     const Eigen::Vector2d s_r(s_p[0], r.x_r);
     const Eigen::Vector2d theta_r = kin::inverse_arc(s_r, 0.1);
