@@ -1,12 +1,14 @@
-# The full closed loop on the simulated pneumatic wrist (DESIGN.md §1, paper Fig. 3):
+# The full closed loop on the simulated pneumatic wrist with the cascade inner loop:
 #   trajectory → forward kinematics → judger → impedance → inverse kinematics (eq. 22)
-#   → PSA-MFAC (eq. 23–25) → antagonist PWM → valve PWM → safety supervisor → plant
-#   → angle sensor (13 bit), F/T sensor → back to kinematics, judger, impedance, MFAC.
-# This file holds the conventional impedance controller (K_d = 10 N/mm) and no
-# environment (free space); wrist_conventional.yaml, wrist_hammerstein.yaml and
-# wrist_free_space.yaml include it and override what differs.
-# MFAC: one loop per axis, paper §IV initial values (η = μ = ve = 1, ρ = λ = 0.1), law in
-# degrees, eq. 25 scaled and bounded (mode working).
+#   → pneumatic.angle (θ_r → 4 pressure references: feedforward through the inverse static
+#     muscle model + PID, contact-scheduled gains)
+#   → pneumatic.pressure (per muscle: fill / hold / vent with delay prediction)
+#   → safety supervisor → plant → angle sensor (13 bit), F/T sensor, pressure transducers
+#   → back to kinematics, judger, impedance, the angle and the pressure loops.
+# Conventional impedance (K_d = 10 N/mm), no environment (free space); the other wrist
+# graphs include this file and override what differs. wrist_mfac.yaml is the paper's
+# inner loop (PSA-MFAC on complementary PWM), wrist_mfac_cascade.yaml PSA-MFAC over the
+# pressure loop.
 tick: 1ms
 duration: 12s
 seed: 1
@@ -15,6 +17,7 @@ blocks:
   fk_plan: {type: kinematics.forward, inputs: {theta: plan.theta}}
   angle:   {type: sensors.angle, inputs: {theta: wrist.theta}}
   ft:      {type: sensors.ft, inputs: {wrench: wrist.wrench}}
+  psens:   {type: sensors.pressure, inputs: {pressure: wrist.pressure}}
   fk:      {type: kinematics.forward, inputs: {theta: angle.theta}}
   judge:
     type: impedance.judger
@@ -28,18 +31,20 @@ blocks:
     type: kinematics.inverse
     params: {lever: 100mm, r_x: 25mm, r_y: 25mm, l0: [170mm, 170mm, 170mm, 170mm]}
     inputs: {s: imp.x_r}
-  mfac:
-    type: mfac.psa
-    params: {mode: working, y_unit: deg, eta: 1, mu: 1, rho: 0.1, lambda: 0.1, ve: 1, phi0: 1,
-             u_min: -1, u_max: 1, adapt_gain: 1e-6}
-    inputs: {theta_ref: ik.theta, theta: angle.theta}
-  anta:    {type: valve_pwm.antagonist, inputs: {command: mfac.u}}
-  pwm:     {type: valve_pwm.pwm, inputs: {duty: anta.duty}}
+  ang:
+    type: pneumatic.angle
+    # contact gains: the force loop's crossover is ki_contact / (K_d R²) = 10 rad/s
+    params: {kp: 15, ki: 60, kd: 0.05, kp_contact: 8, ki_contact: 1000, kd_contact: 0.05, p_mean: 2bar, p_max: 3.3bar}
+    inputs: {theta_ref: ik.theta, theta: angle.theta, contact: judge.contact}
+  preg:
+    type: pneumatic.pressure
+    params: {valve_delay: 10ms, min_pulse: 3ms, deadband: 2.5kPa}
+    inputs: {p_ref: ang.p_ref, p: psens.pressure}
   sup:
     type: safety.supervisor
     params: {force_limit: 30N, theta_min: [-35deg, -35deg], theta_max: [35deg, 35deg], safe_state: exhaust}
-    inputs: {valves: pwm.valves, force: ft.force, theta: angle.theta, sensor: ft.wrench, monitor: mfac.u,
+    inputs: {valves: preg.valves, force: ft.force, theta: angle.theta, sensor: ft.wrench, monitor: ang.torque,
              reset: false}
   wrist:   {type: plant.wrist, params: {env: none}, inputs: {valves: sup.valves}}
-log: {signals: [plan.theta, angle.theta, wrist.theta, ft.force, judge.contact, imp.x_r, ik.theta, mfac.u,
-                mfac.phi, sup.tripped, sup.reason, wrist.pressure]}
+log: {signals: [plan.theta, angle.theta, wrist.theta, ft.force, judge.contact, imp.x_r, ik.theta, ang.p_ref,
+                ang.torque, psens.pressure, preg.switches, sup.tripped, sup.reason, wrist.pressure, wrist.air]}

@@ -1,18 +1,25 @@
 // impedance.judger — the contact judger: which branch of eq. (7) applies.
 //   mode paper:   contact ⇔ F ≠ 0 (as printed).
 //   mode working (default): latched (DESIGN.md §4.2, contact_judger.hpp): enter when
-//                 F > enter while the plan is not retreating, remembering x and x_p there;
+//                 F > enter while the plan is ahead of x or not retreating, remembering x
+//                 and x_p there;
 //                 leave when the plan is behind both its entry point and the end effector
 //                 (by leave_margin), or when nothing is felt and the reference has fallen
-//                 behind the entry point: F < release and d·(x_r − x_in) < −leave_margin.
+//                 behind where the surface was last felt (x_s, the measured position of the
+//                 last tick with F ≥ release) for release_time: F < release, x_r not ahead
+//                 of x, d·(x_r − x_s) < −release_margin.
 // Inputs:  force N (F >= 0), x_p double[2] m (planned arc lengths), x double[2] m
 //          (measured arc lengths), x_r double[2] m (the impedance controller's output;
 //          read after the tick, used on the next one, so the judger ↔ impedance loop has
 //          its delay here).
 // Outputs: contact bool (depends on force, x_p and x in the same tick).
 // Params:  mode working|paper; enter N (default 0.2 N, > 0: above the sensor noise);
-//          release N (default enter/2, <= enter); leave_margin m (>= 0, default 0);
+//          release N (default enter/4, <= enter: the noise floor); leave_margin m (>= 0, default 0);
+//          release_margin m (>= 0, default 1 mm: more than the penetration at `enter`);
+//          release_time s (default 0.1 s: longer than a bounce);
 //          axis 0|1 (default 1 = θ_Y); direction ±1.
+#include <cmath>
+
 #include "blocks.hpp"
 #include "contact_judger.hpp"
 #include "pneuma/block.hpp"
@@ -27,15 +34,20 @@ class JudgerBlock final : public Block {
     const bool paper = c.choice("mode", {.def = "working", .choices = {"working", "paper"},
                                          .doc = "paper: F ≠ 0; working: latched with hysteresis"}) == "paper";
     const double enter = c.real("enter", {.def = 0.2, .unit = "N", .min = 0.0, .doc = "force that enters contact"});
-    const double release = c.real("release", {.def = 0.5 * enter, .unit = "N", .min = 0.0,
+    const double release = c.real("release", {.def = 0.25 * enter, .unit = "N", .min = 0.0,
                                               .doc = "below this force the surface may be gone (<= enter)"});
     const double leave = c.real("leave_margin", {.def = 0.0, .unit = "m", .min = 0.0,
                                                  .doc = "how far behind x (plan) or the entry point (x_r) to leave"});
+    const double release_margin = c.real("release_margin", {.def = 1e-3, .unit = "m", .min = 0.0,
+                                                            .doc = "how far x_r must fall behind the entry point, with F < release, to leave"});
+    const double release_time = c.real("release_time", {.def = 0.1, .unit = "s", .min = 0.0, .max = 10.0,
+                                                        .doc = "how long the surface must seem gone before leaving"});
     axis_ = static_cast<int>(c.integer("axis", {.def = 1, .min = 0, .max = 1, .doc = "contact axis: 0 = θ_X, 1 = θ_Y"}));
     const auto d = c.integer("direction", {.def = 1, .min = -1, .max = 1, .doc = "+1: pushing along +s raises F"});
     if (d == 0) c.error("parameter 'direction' must be +1 or -1");
     if (release > enter) c.error("parameter 'release' must not exceed 'enter'");
     judger_ = ContactJudger(paper ? ContactJudger::Mode::paper : ContactJudger::Mode::working, enter, release, leave,
+                            release_margin, static_cast<int>(std::lround(release_time / c.period_s())),
                             static_cast<double>(d));
     c.input("force", force_, {.unit = "N", .doc = "contact force F >= 0"});
     c.input("x_p", x_p_, {.size = 2, .unit = "m", .doc = "planned arc lengths"});
@@ -45,7 +57,7 @@ class JudgerBlock final : public Block {
              {.doc = "in contact", .depends_on = std::vector<std::string>{"force", "x_p", "x"}});
     c.state("x_r_prev", {&x_r_prev_, 1}, "x_r along the contact axis, previous tick (m)");
     c.state("latched", {&latched_, 1}, "1 while in contact");
-    c.state("positions", judger_.positions(), "x and x_p where contact was entered, x_p of the previous tick (m)");
+    c.state("positions", judger_.positions(), "x where the surface was last felt, x_p at entry, x_p of the previous tick (m)");
     c.use_update();
   }
   void activate() override {

@@ -2,10 +2,12 @@
 //   per period of N = period/tick ticks: valve k open for round(d_k N) ticks (inlets from the
 //   start of the period, exhausts up to its end), pulses and gaps < min_pulse rounded away
 // Input   duty   double[8] [0, 1]  [m1 in, m1 out, …, m4 out] (NaN counts as 0)
-// Output  valves bool[8]           true = open
+// Outputs valves bool[8]           true = open
+//         switches int64[8]        valve state changes since the start (a pulse is two)
 // Parameters: period s [20 ms, 50 ms] 40 ms (25 Hz; DESIGN §5: 20–50 Hz); min_pulse s
 //   [0, period/2] 10 ms (the valves' response, paper §V); safe_state exhaust | hold
 //   (exhaust: inlets closed, exhausts open; hold: all closed) applied by on_fault().
+#include "pneuma/model/valves.hpp"
 #include "valve_pwm/model/pwm.hpp"
 #include "valve_pwm_blocks.hpp"
 
@@ -14,6 +16,9 @@
 namespace pneuma::valve_pwm {
 
 namespace {
+
+using model::safe_valves;
+using model::SwitchCounter;
 
 class PwmBlock final : public Block {
  public:
@@ -33,10 +38,12 @@ class PwmBlock final : public Block {
     pwm_.configure(n, static_cast<int>(std::lround(min_pulse / tick)));
     c.input("duty", duty_, {.size = 8, .doc = "duty cycles in [0, 1], valve order as valves"});
     c.output("valves", valves_, {.size = 8, .doc = "[m1 in, m1 out, m2 in, m2 out, m3 in, m3 out, m4 in, m4 out]; true = open"});
+    c.output("switches", switches_, {.size = 8, .doc = "valve state changes since the start"});
     c.drives_actuators();
   }
   void activate() override {
     pwm_.reset();
+    counter_.reset();
     faulted_ = false;
   }
   void step(const Tick&) override {
@@ -46,8 +53,7 @@ class PwmBlock final : public Block {
     }
     Pwm::Duties d{};
     for (int k = 0; k < 8; ++k) d[k] = duty_[k];
-    const Pwm::Valves v = pwm_.step(d);
-    for (int k = 0; k < 8; ++k) valves_[k] = v[k];
+    write(pwm_.step(d));
   }
   void on_fault(const char*) noexcept override {
     faulted_ = true;
@@ -55,13 +61,20 @@ class PwmBlock final : public Block {
   }
 
  private:
-  void write_safe() {
-    for (int k = 0; k < 8; ++k) valves_[k] = exhaust_safe_ && k % 2 == 1;
+  void write(const Pwm::Valves& v) {
+    counter_.count(v);
+    for (int k = 0; k < 8; ++k) {
+      valves_[k] = v[k];
+      switches_[k] = counter_.switches()[k];
+    }
   }
+  void write_safe() { write(safe_valves(exhaust_safe_)); }
   Pwm pwm_;
+  SwitchCounter counter_;
   bool exhaust_safe_ = true, faulted_ = false;
   Input<double> duty_;
   Output<bool> valves_;
+  Output<std::int64_t> switches_;
 };
 
 }  // namespace

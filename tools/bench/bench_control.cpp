@@ -45,7 +45,7 @@ namespace kin = pneuma::kinematics;
 struct HandChain {
   pneuma::trajectory::ShapeParams plan{.shape = pneuma::trajectory::Shape::sine, .amplitude = 20 * M_PI / 180,
                                        .omega = M_PI / 6};
-  imp::ContactJudger judger{imp::ContactJudger::Mode::working, 0.2, 0.1, 0.0, 1.0};
+  imp::ContactJudger judger{imp::ContactJudger::Mode::working, 0.2, 0.05, 0.0, 1e-3, 100, 1.0};
   imp::HammersteinImpedance ha;
   kin::MuscleGeometry geo;
   pneuma::mfac::PsaMfac mfac[2];

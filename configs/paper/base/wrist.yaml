@@ -1,11 +1,11 @@
 # Base of every paper case on the simulated pneumatic wrist: the full loop of
-# configs/control/wrist_base.yaml (PSA-MFAC, antagonist PWM, 10 ms valves, 13-bit angle
-# sensor, F/T sensor with 1 % gain error, safety supervisor at 30 N that exhausts the
-# muscles when tripped). Cases include this, one file of ctrl/, and set F_r
-# (imp.force_ref) and wrist.env.
+# configs/control/wrist_base.yaml (the cascade inner loop: pneumatic.angle → pneumatic.pressure
+# on the 10 ms valves, 13-bit angle sensor, F/T sensor with 1 % gain error, pressure
+# transducers, safety supervisor at 30 N that exhausts the muscles when tripped). Cases
+# include this, one file of ctrl/, and set F_r (imp.force_ref) and wrist.env.
 include: [../../control/wrist_base.yaml]
 duration: 30s
 blocks:
   imp: {inputs: {force_ref: 0}}
 log: {signals: [plan.theta, wrist.theta, wrist.force, ft.force, wrist.in_contact, wrist.x_env, judge.contact,
-                imp, mfac.u, sup.tripped, sup.reason]}
+                imp, ang.torque, preg.switches, wrist.air, sup.tripped, sup.reason]}

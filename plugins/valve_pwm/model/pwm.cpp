@@ -11,13 +11,34 @@ void Pwm::configure(int period_ticks, int min_pulse_ticks) {
   reset();
 }
 
-int Pwm::on_ticks(double duty) const {
+int pulse_ticks(double duty, int period, int min_pulse) {
   const double d = std::isnan(duty) ? 0.0 : std::clamp(duty, 0.0, 1.0);
-  int n = static_cast<int>(std::lround(d * period_));
-  if (n > 0 && n < min_pulse_) n = 2 * n >= min_pulse_ ? min_pulse_ : 0;
-  const int gap = period_ - n;
-  if (gap > 0 && gap < min_pulse_) n = 2 * gap >= min_pulse_ ? period_ - min_pulse_ : period_;
+  int n = static_cast<int>(std::lround(d * period));
+  if (n > 0 && n < min_pulse) n = 2 * n >= min_pulse ? min_pulse : 0;
+  const int gap = period - n;
+  if (gap > 0 && gap < min_pulse) n = 2 * gap >= min_pulse ? period - min_pulse : period;
   return n;
+}
+
+int Pwm::on_ticks(double duty) const { return pulse_ticks(duty, period_, min_pulse_); }
+
+void ModePwm::configure(int period_ticks, int min_pulse_ticks) {
+  period_ = std::max(1, period_ticks);
+  min_pulse_ = std::clamp(min_pulse_ticks, 0, period_ / 2);
+  reset();
+}
+
+ModePwm::Valves ModePwm::step(const Commands& command) {
+  if (phase_ == 0)
+    for (int i = 0; i < 4; ++i) {
+      const double u = std::isnan(command[i]) ? 0.0 : std::clamp(command[i], -1.0, 1.0);
+      on_[i] = pulse_ticks(std::abs(u), period_, min_pulse_);
+      vent_[i] = u < 0.0;
+    }
+  Valves v{};
+  for (int i = 0; i < 4; ++i) v[2 * i + (vent_[i] ? 1 : 0)] = phase_ < on_[i];
+  phase_ = (phase_ + 1) % period_;
+  return v;
 }
 
 Pwm::Valves Pwm::step(const Duties& duty) {

@@ -1,0 +1,8 @@
+# The experiment's input θ_Y = π/12 square(πt/2) + π/12 (paper §V, DESIGN.md §4.12) with
+# smoothed edges (quintic over 0.4 s: position, velocity and acceleration continuous), in
+# free space on the cascade loop: the angle must be within ±1° 0.6 s after each edge.
+include: [wrist_base.yaml]
+duration: 12s
+blocks:
+  plan: {params: {shape: smooth_square, amplitude: 15deg, offset: 15deg, omega: 1.5707963267948966, duty: 50,
+                  transition: 0.4s}}

@@ -1,0 +1,136 @@
+// pneumatic.angle — θ_r to the four muscle pressure references: per axis, feedforward
+// (inertia, viscous, gravity) + PID on the angle, turned into the antagonistic pair's
+// pressures by the inverse static muscle model at θ_r (model/angle_controller.hpp,
+// pneuma/model/antagonist.hpp). The outer loop of the cascade; pneumatic.pressure closes
+// the inner one.
+//   τ = J θ̈_r + b θ̇_r − τ_g(θ_r) + K_p e + K_i ∫e + K_d ė,  e = θ_r − θ
+//   p_lo = p̄ − Δ, p_hi = p̄ + Δ,  Δ = (τ − p̄(c_lo + c_hi)) / (c_hi − c_lo)  at θ_r
+// Inputs   theta_ref double[2] rad (kinematics.inverse's θ), theta double[2] rad (measured)
+// Outputs  p_ref double[4] Pa gauge, m1 … m4 (muscle 2 raises θ_X, muscle 4 raises θ_Y)
+//          torque double[2] N·m asked of each pair; saturated bool[2] (the asked torque
+//          was out of reach within [p_min, p_max])
+// Parameters (gains for both axes): kp N·m/rad [0, 1000] 8; ki N·m/(rad·s) [0, 1e5] 60;
+//   kd N·m·s/rad [0, 10] 0.05 (and kp_contact, ki_contact, kd_contact: the gains while the
+//   contact input holds, default the free-space ones); i_limit N·m [0, 100] 1.5; i_band rad 2°; derivative_cutoff Hz [0.1, 500] 30;
+//   reference_cutoff Hz [0.1, 500] 15 (the filter giving θ̇_r, θ̈_r); p_mean Pa gauge 2.5 bar
+//   (co-contraction p̄); p_min 0.2 bar, p_max 3.8 bar gauge; feedforward model (nominal, not
+//   the plant's): inertia kg·m² 1.5e-3, viscous N·m·s/rad 0.02, coulomb N·m 0.02,
+//   friction_speed rad/s 0.2, braid_friction 0.3, mass kg 0.3, com m 60 mm,
+//   gravity m/s²[3] (0, 0, −9.81), lever m 100 mm, alpha0, eps_max, r0, precontraction,
+//   l0 m[4], r_x, r_y as plant.wrist.
+#include <algorithm>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "blocks.hpp"
+#include "pneuma/model/geometry.hpp"
+#include "pneumatic/model/angle_controller.hpp"
+
+namespace pneuma::pneumatic {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+PidGains read_gains(Config& c, const std::string& suffix, const std::string& when, const PidGains& def) {
+  PidGains g;
+  g.kp = c.real("kp" + suffix, {.def = def.kp, .unit = "N*m/rad", .min = 0.0, .max = 1000.0, .doc = "proportional gain " + when});
+  g.ki = c.real("ki" + suffix, {.def = def.ki, .unit = "N*m/(rad*s)", .min = 0.0, .max = 1e5, .doc = "integral gain " + when});
+  g.kd = c.real("kd" + suffix, {.def = def.kd, .unit = "N*m*s/rad", .min = 0.0, .max = 10.0, .doc = "derivative gain " + when});
+  return g;
+}
+
+class AngleBlock final : public Block {
+ public:
+  void configure(Config& c) override {
+    AngleLoopParams p;
+    p.tick_s = c.period_s();
+    p.free = read_gains(c, "", "in free space", p.free);
+    p.contact = read_gains(c, "_contact", "while in contact", p.contact);
+    p.i_limit = c.real("i_limit", {.def = p.i_limit, .unit = "N*m", .min = 0.0, .max = 100.0,
+                                   .doc = "bound on the integral term's torque"});
+    p.i_band = c.real("i_band", {.def = p.i_band, .unit = "rad", .min = 0.0, .max = 3.2,
+                                 .doc = "the integral runs only while |θ_r − θ| is below this"});
+    p.derivative_hz = c.real("derivative_cutoff", {.def = p.derivative_hz, .unit = "Hz", .min = 0.1, .max = 500.0,
+                                                   .doc = "first-order filter on the error's derivative"});
+    p.reference_hz = c.real("reference_cutoff", {.def = p.reference_hz, .unit = "Hz", .min = 0.1, .max = 500.0,
+                                                 .doc = "filter that differentiates θ_r for the feedforward"});
+    p.p_mean = c.real("p_mean", {.def = p.p_mean, .unit = "Pa", .min = 0.0, .max = 10e5, .doc = "co-contraction, gauge"});
+    p.p_min = c.real("p_min", {.def = p.p_min, .unit = "Pa", .min = 0.0, .max = 10e5, .doc = "lowest reference, gauge"});
+    p.p_max = c.real("p_max", {.def = p.p_max, .unit = "Pa", .min = 0.0, .max = 10e5, .doc = "highest reference, gauge"});
+    p.inertia = c.real("inertia", {.def = p.inertia, .unit = "kg*m^2", .min = 0.0, .max = 1.0,
+                                   .doc = "joint inertia of the feedforward"});
+    p.viscous = c.real("viscous", {.def = p.viscous, .unit = "N*m*s/rad", .min = 0.0, .max = 10.0,
+                                   .doc = "viscous friction of the feedforward"});
+    p.coulomb = c.real("coulomb", {.def = p.coulomb, .unit = "N*m", .min = 0.0, .max = 10.0,
+                                   .doc = "joint dry friction of the feedforward"});
+    p.friction_speed = c.real("friction_speed", {.def = p.friction_speed, .unit = "rad/s", .min = 1e-3, .max = 10.0,
+                                                 .doc = "dry friction is linear below this speed"});
+    p.contact_fade = c.real("contact_fade", {.def = p.contact_fade, .unit = "s", .min = 0.0, .max = 1.0,
+                                             .doc = "time constant of the motion feedforward's fade at contact"});
+    mass_ = c.real("mass", {.def = 0.3, .unit = "kg", .min = 0.0, .max = 10.0, .doc = "moving mass (gravity feedforward)"});
+    com_ = c.real("com", {.def = 0.06, .unit = "m", .min = 0.0, .max = 1.0, .doc = "its distance from the joint"});
+    const auto gv = c.reals("gravity", {.def = std::vector<double>{0.0, 0.0, -9.81}, .unit = "m/s^2", .min = -20.0,
+                                        .max = 20.0, .size = 3, .doc = "gravity in the joint frame"});
+    gravity_ = model::Vec3(gv[0], gv[1], gv[2]);
+    lever_ = c.real("lever", {.def = 0.1, .unit = "m", .min = 0.01, .max = 1.0, .doc = "joint to end effector"});
+    model::MuscleParams m;
+    m.alpha0_rad = c.real("alpha0", {.def = m.alpha0_rad, .unit = "rad", .min = 5 * kDeg, .max = 54 * kDeg,
+                                     .doc = "braid angle at rest"});
+    m.eps_max = c.real("eps_max", {.def = m.eps_max, .min = 0.05, .max = 0.4, .doc = "maximum contraction"});
+    m.braid_friction = c.real("braid_friction", {.def = 0.2, .min = 0.0, .max = 1.0,
+                                                 .doc = "dry braid friction as a fraction of π r0² p_g (feedforward)"});
+    m.r0_force_m = c.real("r0", {.def = m.r0_force_m, .unit = "m", .min = 1e-3, .max = 0.05,
+                                 .doc = "force-calibration radius"});
+    const double pre = c.real("precontraction", {.def = 0.10, .min = 0.0, .max = 0.3, .doc = "ε of every muscle at θ = 0"});
+    const auto l0 = c.reals("l0", {.def = std::vector<double>{0.17, 0.17, 0.17, 0.17}, .unit = "m", .min = 0.02,
+                                   .max = 1.0, .size = 4, .doc = "L0i of eq. 22"});
+    const double r_x = c.real("r_x", {.def = 0.025, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_X pair"});
+    const double r_y = c.real("r_y", {.def = 0.025, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_Y pair"});
+    if (pre >= m.eps_max) c.error("parameter 'precontraction' must be below 'eps_max'");
+    if (!(p.p_min <= p.p_mean && p.p_mean <= p.p_max)) c.error("parameters must satisfy p_min <= p_mean <= p_max");
+    axes_[0].configure(p, model::AntagonistPair(m, r_x, l0[0], l0[1], pre));
+    axes_[1].configure(p, model::AntagonistPair(m, r_y, l0[2], l0[3], pre));
+    c.input("theta_ref", ref_, {.size = 2, .unit = "rad", .doc = "reference angles θ_r"});
+    c.input("theta", theta_, {.size = 2, .unit = "rad", .doc = "measured angles θ"});
+    c.input("contact", contact_, {.doc = "in contact (impedance.judger): selects the *_contact gains"});
+    c.output("p_ref", p_ref_, {.size = 4, .unit = "Pa", .doc = "pressure references m1 … m4, gauge"});
+    c.output("torque", torque_, {.size = 2, .unit = "N*m", .doc = "torque asked of each pair"});
+    c.output("saturated", saturated_, {.size = 2, .doc = "the asked torque was out of reach"});
+    c.state("x_axis", axes_[0].state(), "θ_X loop: reference filter θ, θ̇; filtered ė; e(k−1); K_i∫e; started");
+    c.state("y_axis", axes_[1].state(), "θ_Y loop");
+  }
+  void activate() override {
+    for (auto& a : axes_) a.reset();
+  }
+  void step(const Tick&) override {
+    const double sx = std::sin(ref_[0]), cx = std::cos(ref_[0]), sy = std::sin(ref_[1]), cy = std::cos(ref_[1]);
+    const model::EndEffector ee = model::end_effector(sx, cx, sy, cy, lever_);
+    const model::Vec2 tau_g = (mass_ * com_ / lever_) * (ee.jac.transpose() * gravity_);
+    for (int a = 0; a < 2; ++a) {
+      const AxisCommand cmd = axes_[a].step(ref_[a], theta_[a], tau_g[a], *contact_);
+      p_ref_[2 * a] = cmd.p.lo;
+      p_ref_[2 * a + 1] = cmd.p.hi;
+      torque_[a] = cmd.torque;
+      saturated_[a] = cmd.p.saturated;
+    }
+  }
+
+ private:
+  std::array<AxisController, 2> axes_;
+  double mass_ = 0.3, com_ = 0.06, lever_ = 0.1;
+  model::Vec3 gravity_{0.0, 0.0, -9.81};
+  Input<double> ref_, theta_;
+  Input<bool> contact_;
+  Output<double> p_ref_, torque_;
+  Output<bool> saturated_;
+};
+
+}  // namespace
+
+void register_angle(Registry& r) {
+  r.add<AngleBlock>("angle", "θ_r → muscle pressure references: feedforward + PID through the inverse static model");
+}
+
+}  // namespace pneuma::pneumatic

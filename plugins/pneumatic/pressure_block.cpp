@@ -1,0 +1,131 @@
+// pneumatic.pressure — four muscle pressure regulators on on/off valves: fill (inlet open),
+// hold (both shut), vent (exhaust open), decided every tick from the pressure predicted
+// for the moment the command acts (model/pressure_regulator.hpp: observer, predictor over
+// the valve delay, minimum pulse, band). Drives the valves; a fault puts them in the safe
+// state.
+// Inputs   p_ref double[4] Pa gauge (m1 … m4, e.g. pneumatic.angle's p_ref)
+//          p     double[4] Pa gauge (sensors.pressure, or rig.serial's pressure)
+// Outputs  valves   bool[8]   [m1 in, m1 out, …, m4 out]; true = open
+//          switches int64[8]  valve state changes since the start (a pulse is two)
+//          estimate double[4] Pa gauge, the observer's pressures
+// Parameters: valve_delay s [0, 100 ms] 10 ms (whole ticks; the paper's valve response);
+//   min_pulse s [1 tick, 50 ms] 3 ms (shortest pulse and gap); volume m³ 94 cm³ (the
+//   default muscle at 10 % contraction + 5 cm³); deadband Pa [0, 1 bar] 1.5 kPa;
+//   observer_gain (0, 1] 0.1; valve_conductance, valve_critical_ratio, supply_gauge,
+//   atmosphere, temperature, n_fill, n_exhaust as plant.wrist (the model the predictor
+//   uses: nominal values, not the plant's); safe_state exhaust | hold.
+#include <cmath>
+
+#include "blocks.hpp"
+#include "pneuma/model/valves.hpp"
+#include "pneumatic/model/pressure_regulator.hpp"
+
+namespace pneuma::pneumatic {
+
+namespace {
+
+class PressureBlock final : public Block {
+ public:
+  void configure(Config& c) override {
+    RegulatorParams p;
+    const double tick = c.period_s();
+    p.tick_s = tick;
+    const double delay = c.real("valve_delay", {.def = 0.010, .unit = "s", .min = 0.0, .max = 0.1,
+                                                .doc = "valve response (open and close), whole ticks"});
+    const double pulse = c.real("min_pulse", {.def = 0.003, .unit = "s", .min = 0.0, .max = 0.05,
+                                              .doc = "shortest pulse and shortest gap of a valve"});
+    p.volume_m3 = c.real("volume", {.def = p.volume_m3, .unit = "m^3", .min = 1e-7, .max = 1e-2,
+                                    .doc = "nominal chamber volume (muscle + dead volume)"});
+    p.deadband_pa = c.real("deadband", {.def = p.deadband_pa, .unit = "Pa", .min = 0.0, .max = 1e5,
+                                        .doc = "error below which the valves hold"});
+    p.observer_gain = c.real("observer_gain", {.def = p.observer_gain, .min = 1e-6, .max = 1.0,
+                                               .doc = "weight of the measurement per tick"});
+    p.learn_rate = c.real("learn_rate", {.def = p.learn_rate, .min = 0.0, .max = 0.5,
+                                         .doc = "per-tick step of the valves' flow-scale estimate (0: the model's flow as given)"});
+    p.inlet.conductance = c.real("valve_conductance", {.def = p.inlet.conductance, .unit = "m^3/(s*Pa)",
+                                                       .min = 1e-12, .max = 1e-6, .doc = "ISO 6358 C of the model"});
+    p.inlet.critical_ratio = c.real("valve_critical_ratio", {.def = p.inlet.critical_ratio, .min = 0.0, .max = 0.95,
+                                                             .doc = "ISO 6358 b of the model"});
+    p.exhaust = p.inlet;
+    p.gas.supply_gauge_pa = c.real("supply_gauge", {.def = p.gas.supply_gauge_pa, .unit = "Pa", .min = 0.0,
+                                                    .max = 10e5, .doc = "supply pressure, gauge"});
+    p.gas.atmosphere_pa = c.real("atmosphere", {.def = p.gas.atmosphere_pa, .unit = "Pa", .min = 5e4, .max = 1.2e5,
+                                                .doc = "ambient pressure, absolute"});
+    p.gas.temperature_k = c.real("temperature", {.def = p.gas.temperature_k, .unit = "K", .min = 200.0, .max = 400.0,
+                                                 .doc = "gas temperature"});
+    p.gas.n_fill = c.real("n_fill", {.def = p.gas.n_fill, .min = 1.0, .max = 1.4, .doc = "polytropic exponent, filling"});
+    p.gas.n_exhaust = c.real("n_exhaust", {.def = p.gas.n_exhaust, .min = 1.0, .max = 1.4,
+                                           .doc = "polytropic exponent, exhausting"});
+    exhaust_safe_ = c.choice("safe_state", {.def = "exhaust", .choices = {"exhaust", "hold"},
+                                            .doc = "on a fault: exhaust (inlets shut, exhausts open) or hold (all shut)"}) ==
+                    "exhaust";
+    p.delay_ticks = static_cast<int>(std::lround(delay / tick));
+    p.min_pulse_ticks = static_cast<int>(std::lround(pulse / tick));
+    if (!c.describing()) {
+      if (std::abs(p.delay_ticks * tick - delay) > 1e-9 * std::max(delay, tick))
+        c.error("parameter 'valve_delay' must be a whole number of the block's periods");
+      if (p.delay_ticks > ChamberRegulator::kMaxDelay) c.error("parameter 'valve_delay' must be at most 100 periods");
+      if (p.min_pulse_ticks < 1) c.error("parameter 'min_pulse' must be at least one period of the block");
+    }
+    for (auto& r : regulators_) r.configure(p);
+    c.input("p_ref", p_ref_, {.size = 4, .unit = "Pa", .doc = "reference pressures m1 … m4, gauge"});
+    c.input("p", p_, {.size = 4, .unit = "Pa", .doc = "measured pressures m1 … m4, gauge"});
+    c.output("valves", valves_, {.size = 8, .doc = "[m1 in, m1 out, …, m4 out]; true = open"});
+    c.output("switches", switches_, {.size = 8, .doc = "valve state changes since the start"});
+    c.output("estimate", estimate_, {.size = 4, .unit = "Pa", .doc = "observer's pressures, gauge"});
+    c.drives_actuators();
+  }
+  void activate() override {
+    for (auto& r : regulators_) r.reset(0.0);
+    counter_.reset();
+    faulted_ = false;
+  }
+  void step(const Tick&) override {
+    if (faulted_) {
+      write(model::safe_valves(exhaust_safe_));
+      return;
+    }
+    model::Valves v{};
+    for (int i = 0; i < 4; ++i) {
+      if (!std::isfinite(p_ref_[i]) || !std::isfinite(p_[i])) {
+        fault("pneumatic.pressure: a reference or a measured pressure is not finite");
+        write(model::safe_valves(exhaust_safe_));
+        return;
+      }
+      const ValveMode m = regulators_[i].step(p_ref_[i], p_[i]);
+      v[2 * i] = m == ValveMode::fill;
+      v[2 * i + 1] = m == ValveMode::vent;
+      estimate_[i] = regulators_[i].estimate();
+    }
+    write(v);
+  }
+  void on_fault(const char*) noexcept override {
+    faulted_ = true;
+    write(model::safe_valves(exhaust_safe_));
+  }
+
+ private:
+  void write(const model::Valves& v) {
+    counter_.count(v);
+    for (int k = 0; k < 8; ++k) {
+      valves_[k] = v[k];
+      switches_[k] = counter_.switches()[k];
+    }
+  }
+
+  std::array<ChamberRegulator, 4> regulators_;
+  model::SwitchCounter counter_;
+  bool exhaust_safe_ = true, faulted_ = false;
+  Input<double> p_ref_, p_;
+  Output<bool> valves_;
+  Output<std::int64_t> switches_;
+  Output<double> estimate_;
+};
+
+}  // namespace
+
+void register_pressure(Registry& r) {
+  r.add<PressureBlock>("pressure", "per-muscle pressure regulators: fill, hold, vent with delay prediction");
+}
+
+}  // namespace pneuma::pneumatic
