@@ -1,4 +1,4 @@
-/* The rig's serial protocol, version 1: see rig_protocol.h and docs/RIG_PROTOCOL.md. */
+/* The rig's serial protocol, versions 1 and 2: see rig_protocol.h and docs/RIG_PROTOCOL.md. */
 #include "rig_protocol.h"
 
 /* Table of the CRC of every byte value (poly 0x1021, MSB first); in flash on the AVR. */
@@ -55,22 +55,32 @@ uint16_t rig_crc16(const uint8_t* data, size_t n) {
   return crc;
 }
 
-int rig_payload_len(uint8_t type) {
+int rig_payload_len(uint8_t version, uint8_t type) {
+  if (version < RIG_VERSION_MIN || version > RIG_VERSION) return -1;
   switch (type) {
     case RIG_T_STATES: return RIG_LEN_STATES;
     case RIG_T_DUTY: return RIG_LEN_DUTY;
     case RIG_T_CONFIG: return RIG_LEN_CONFIG;
-    case RIG_T_STATUS: return RIG_LEN_STATUS;
+    case RIG_T_STATUS:
+      return version == 1u ? RIG_LEN_STATUS_V1 : RIG_LEN_STATUS;
     default: return -1;
   }
+}
+
+uint8_t rig_layout_version(uint8_t type, uint8_t len) {
+  uint8_t v;
+  for (v = RIG_VERSION_MIN; v <= RIG_VERSION; ++v)
+    if (rig_payload_len(v, type) == (int)len) return v;
+  return 0;
 }
 
 size_t rig_encode(uint8_t* out, size_t cap, uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t len) {
   size_t i, n = (size_t)len + RIG_OVERHEAD;
   uint16_t crc;
-  if (type > 0x0Fu || rig_payload_len(type) != (int)len || cap < n) return 0;
+  const uint8_t version = type > 0x0Fu ? 0u : rig_layout_version(type, len);
+  if (version == 0u || cap < n) return 0;
   out[0] = RIG_SOF;
-  out[1] = (uint8_t)((RIG_VERSION << 4) | type);
+  out[1] = (uint8_t)((version << 4) | type);
   out[2] = len;
   out[3] = seq;
   for (i = 0; i < len; ++i) out[RIG_HEADER + i] = payload[i];
@@ -102,8 +112,14 @@ size_t rig_encode_config(uint8_t* out, size_t cap, uint8_t seq, const struct rig
   return rig_encode(out, cap, RIG_T_CONFIG, seq, b, RIG_LEN_CONFIG);
 }
 
-void rig_pack_status(uint8_t b[RIG_LEN_STATUS], const struct rig_status* st) {
-  uint8_t i;
+uint8_t rig_pack_status(uint8_t b[RIG_LEN_STATUS], const struct rig_status* st) {
+  uint8_t i, channels;
+  if (st->version == 1u)
+    channels = RIG_ADC_CHANNELS_V1;
+  else if (st->version == 2u)
+    channels = RIG_ADC_CHANNELS;
+  else
+    return 0;
   b[0] = st->flags;
   b[1] = st->valves;
   put16(b + 2, st->commands_ok);
@@ -111,19 +127,22 @@ void rig_pack_status(uint8_t b[RIG_LEN_STATUS], const struct rig_status* st) {
   put16(b + 6, st->frame_errors);
   put16(b + 8, st->watchdog_trips);
   put16(b + 10, st->seq_gaps);
-  for (i = 0; i < RIG_ADC_CHANNELS; ++i) put16(b + 12 + 2 * i, st->adc[i]);
+  for (i = 0; i < channels; ++i) put16(b + 12 + 2 * i, st->adc[i]);
+  return (uint8_t)(12u + 2u * channels);
 }
 
 size_t rig_encode_status(uint8_t* out, size_t cap, uint8_t seq, const struct rig_status* st) {
   uint8_t b[RIG_LEN_STATUS];
-  rig_pack_status(b, st);
-  return rig_encode(out, cap, RIG_T_STATUS, seq, b, RIG_LEN_STATUS);
+  const uint8_t len = rig_pack_status(b, st);
+  return len == 0u ? 0u : rig_encode(out, cap, RIG_T_STATUS, seq, b, len);
 }
 
 int rig_decode_status(const struct rig_frame* f, struct rig_status* st) {
   const uint8_t* b = f->payload;
-  uint8_t i;
-  if (f->type != RIG_T_STATUS || f->len != RIG_LEN_STATUS) return -1;
+  uint8_t i, channels;
+  if (f->type != RIG_T_STATUS || (int)f->len != rig_payload_len(f->version, RIG_T_STATUS)) return -1;
+  channels = f->version == 1u ? RIG_ADC_CHANNELS_V1 : RIG_ADC_CHANNELS;
+  st->version = f->version;
   st->flags = b[0];
   st->valves = b[1];
   st->commands_ok = get16(b + 2);
@@ -131,12 +150,12 @@ int rig_decode_status(const struct rig_frame* f, struct rig_status* st) {
   st->frame_errors = get16(b + 6);
   st->watchdog_trips = get16(b + 8);
   st->seq_gaps = get16(b + 10);
-  for (i = 0; i < RIG_ADC_CHANNELS; ++i) st->adc[i] = get16(b + 12 + 2 * i);
+  for (i = 0; i < RIG_ADC_CHANNELS; ++i) st->adc[i] = i < channels ? get16(b + 12 + 2 * i) : 0u;
   return 0;
 }
 
 int rig_decode_config(const struct rig_frame* f, struct rig_config* cfg) {
-  if (f->type != RIG_T_CONFIG || f->len != RIG_LEN_CONFIG) return -1;
+  if (f->type != RIG_T_CONFIG || (int)f->len != rig_payload_len(f->version, RIG_T_CONFIG)) return -1;
   cfg->pwm_period_100us = get16(f->payload);
   cfg->watchdog_ms = get16(f->payload + 2);
   return 0;
@@ -144,6 +163,8 @@ int rig_decode_config(const struct rig_frame* f, struct rig_config* cfg) {
 
 void rig_parser_init(struct rig_parser* p) {
   p->pos = 0;
+  p->need = 0;
+  p->frame.version = 0;
   p->frame.type = 0;
   p->frame.seq = 0;
   p->frame.len = 0;
@@ -155,6 +176,7 @@ static void drop(struct rig_parser* p, uint8_t n) {
   uint8_t i;
   for (i = n; i < p->pos; ++i) p->buf[i - n] = p->buf[i];
   p->pos = (uint8_t)(p->pos - n);
+  p->need = 0;
 }
 
 enum rig_event rig_parser_next(struct rig_parser* p) {
@@ -169,13 +191,14 @@ enum rig_event rig_parser_next(struct rig_parser* p) {
     }
     if (p->pos < 2) return RIG_EV_NONE;
     vt = p->buf[1];
-    len = rig_payload_len((uint8_t)(vt & 0x0Fu));
-    if ((vt >> 4) != RIG_VERSION || len < 0 || (p->pos >= 3 && p->buf[2] != (uint8_t)len)) {
+    len = rig_payload_len((uint8_t)(vt >> 4), (uint8_t)(vt & 0x0Fu));
+    if (len < 0 || (p->pos >= 3 && p->buf[2] != (uint8_t)len)) {
       ++p->header_errors;
       drop(p, 1);
       return RIG_EV_HEADER;
     }
     need = (uint8_t)(len + (int)RIG_OVERHEAD);
+    if (p->pos >= 3) p->need = need; /* VT and LEN checked */
     if (p->pos < need) return RIG_EV_NONE;
     crc = rig_crc16(p->buf + 1, (size_t)len + 3u);
     if (p->buf[need - 2] != (uint8_t)(crc >> 8) || p->buf[need - 1] != (uint8_t)(crc & 0xFFu)) {
@@ -183,6 +206,7 @@ enum rig_event rig_parser_next(struct rig_parser* p) {
       drop(p, 1);
       return RIG_EV_CRC;
     }
+    p->frame.version = (uint8_t)(vt >> 4);
     p->frame.type = (uint8_t)(vt & 0x0Fu);
     p->frame.len = (uint8_t)len;
     p->frame.seq = p->buf[3];
@@ -203,5 +227,6 @@ enum rig_event rig_parser_feed(struct rig_parser* p, uint8_t byte) {
     drop(p, 1);
   }
   p->buf[p->pos++] = byte;
+  if (p->pos < p->need) return RIG_EV_NONE;
   return rig_parser_next(p);
 }

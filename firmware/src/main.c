@@ -1,11 +1,15 @@
-/* pneuma rig firmware for the Arduino Mega2560 (ATmega2560, 16 MHz), protocol version 1
+/* pneuma rig firmware for the Arduino Mega2560 (ATmega2560, 16 MHz), protocol version 2
  * (docs/RIG_PROTOCOL.md).
  *
  *   USART0, 1 Mbaud 8N1 (U2X, UBRR = 1: exact) <- STATES | DUTY | CONFIG frames
  *                                               -> one STATUS frame per valid command
  *   PORTA (Arduino pins 22..29): valve k on PA<k>, order [m1 in, m1 out, ..., m4 out]
- *   ADC0..ADC7 (Arduino A0..A7): F/T gauge voltages and the angle sensors, sampled
- *     round-robin (AVCC reference, prescaler 128: one channel every 104 us)
+ *   ADC0..ADC7 (Arduino A0..A7): F/T gauge voltages and the angle sensors;
+ *   ADC8..ADC11 (Arduino A8..A11, PK0..PK3, MUX5 in ADCSRB): the pressure transducers of
+ *     muscles m1..m4. The 12 channels are sampled round-robin, AVCC reference, prescaler
+ *     64 (250 kHz ADC clock): 13 ADC clocks = 52 us a conversion (56 us with the
+ *     interrupt), every channel about every 0.67 ms, inside the 1 ms tick (prescaler
+ *     128 would need 1.25 ms). No command is answered before the first full sweep.
  *   Timer1, 10 kHz: software PWM (inlets open from the start of the period, exhausts
  *     up to its end, like valve_pwm.pwm on the host) and the command watchdog.
  *
@@ -30,6 +34,7 @@ static volatile uint16_t rx_overruns; /* ring full or USART data overrun / frami
 
 static volatile uint16_t adc_value[RIG_ADC_CHANNELS];
 static uint8_t adc_channel;
+static volatile uint8_t adc_swept; /* every channel converted once since reset */
 
 /* shared with the timer ISR; written by the main loop with interrupts off */
 static volatile uint8_t mode_duty;      /* 0: states, 1: software PWM */
@@ -45,7 +50,10 @@ static volatile uint16_t since_cmd_ms = 0xFFFFu;
 static volatile uint8_t vented = 1;
 static volatile uint16_t watchdog_trips;
 
-static uint16_t on_ticks[RIG_VALVES]; /* timer ISR only */
+/* Valve k's edge in the running period, in timer ticks: an inlet (even k) is open while
+ * pwm_count < edge[k], an exhaust (odd k) while pwm_count >= edge[k] (the period minus
+ * its on-time). Timer ISR, and CONFIG with interrupts off. */
+static uint16_t edge[RIG_VALVES];
 static uint16_t pwm_count;
 static uint8_t sub_ms;
 static uint8_t next_out = RIG_VENT_MASK; /* written at the ISR's entry: edges without jitter */
@@ -63,10 +71,19 @@ ISR(USART0_RX_vect) {
   rx_head = next;
 }
 
+/* Single conversions, the next channel chosen before the next start (a MUX change
+ * during a conversion would only take effect after it). Channels 8..15 are MUX5 = 1
+ * with MUX4:0 = channel - 8. */
+#define ADC_PRESCALER_BITS ((1 << ADPS2) | (1 << ADPS1)) /* 64 */
+
 ISR(ADC_vect) {
   adc_value[adc_channel] = ADC;
-  adc_channel = (uint8_t)((adc_channel + 1u) & (RIG_ADC_CHANNELS - 1u));
-  ADMUX = (uint8_t)((1 << REFS0) | adc_channel);
+  if (++adc_channel == RIG_ADC_CHANNELS) {
+    adc_channel = 0;
+    adc_swept = 1;
+  }
+  ADCSRB = adc_channel >= 8u ? (uint8_t)(1 << MUX5) : 0u;
+  ADMUX = (uint8_t)((1 << REFS0) | (adc_channel & 7u));
   ADCSRA |= (1 << ADSC);
 }
 
@@ -84,14 +101,24 @@ ISR(TIMER1_COMPA_vect) {
   if (vented) {
     out = RIG_VENT_MASK;
   } else if (mode_duty) {
-    if (pwm_count == 0 && pending_new) {
-      for (k = 0; k < RIG_VALVES; ++k) on_ticks[k] = on_pending[k];
+    uint16_t c = pwm_count;
+    if (c == 0 && pending_new) {
+      const uint16_t n = period_ticks;
+      for (k = 0; k < RIG_VALVES; k += 2) {
+        edge[k] = on_pending[k];
+        edge[k + 1] = (uint16_t)(n - on_pending[k + 1]);
+      }
       pending_new = 0;
     }
-    for (k = 0; k < RIG_VALVES; k += 2) {
-      if (pwm_count < on_ticks[k]) out |= (uint8_t)(1u << k);                          /* inlet */
-      if (pwm_count >= period_ticks - on_ticks[k + 1]) out |= (uint8_t)(1u << (k + 1)); /* exhaust */
-    }
+    /* constant masks, unrolled: this runs at 10 kHz beside a 1 Mbaud receiver */
+    if (c < edge[0]) out |= 0x01u;
+    if (c >= edge[1]) out |= 0x02u;
+    if (c < edge[2]) out |= 0x04u;
+    if (c >= edge[3]) out |= 0x08u;
+    if (c < edge[4]) out |= 0x10u;
+    if (c >= edge[5]) out |= 0x20u;
+    if (c < edge[6]) out |= 0x40u;
+    if (c >= edge[7]) out |= 0x80u;
   } else {
     out = states;
   }
@@ -113,7 +140,7 @@ static uint8_t have_seq, last_seq;
  * on the wire, so the first byte leaves as soon as the payload is packed. */
 static void send_status(uint8_t seq, uint8_t extra_flags) {
   uint8_t payload[RIG_LEN_STATUS];
-  uint8_t k, head[RIG_HEADER];
+  uint8_t k, len, head[RIG_HEADER];
   uint16_t crc = 0xFFFFu;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     for (k = 0; k < RIG_ADC_CHANNELS; ++k) st.adc[k] = adc_value[k];
@@ -133,8 +160,8 @@ static void send_status(uint8_t seq, uint8_t extra_flags) {
     uart_put(head[k]);
     crc = rig_crc16_update(crc, head[k]);
   }
-  rig_pack_status(payload, &st);
-  for (k = 0; k < RIG_LEN_STATUS; ++k) {
+  len = rig_pack_status(payload, &st); /* RIG_LEN_STATUS: st.version is RIG_VERSION */
+  for (k = 0; k < len; ++k) {
     uart_put(payload[k]);
     crc = rig_crc16_update(crc, payload[k]);
   }
@@ -184,7 +211,10 @@ static void on_frame(const struct rig_frame* f) {
         duty_scale = ((uint32_t)cfg.pwm_period_100us * (1UL << 20) + 127UL) / 255UL;
         watchdog_ms = cfg.watchdog_ms;
         pwm_count = 0;
-        for (k = 0; k < RIG_VALVES; ++k) on_ticks[k] = on_pending[k] = 0;
+        for (k = 0; k < RIG_VALVES; ++k) {
+          on_pending[k] = 0;
+          edge[k] = (k & 1u) ? period_ticks : 0u; /* every valve shut until the next DUTY */
+        }
       }
       extra = RIG_F_CONFIG;
     }
@@ -211,13 +241,19 @@ int main(void) {
 
   ADMUX = (1 << REFS0);
   ADCSRB = 0;
-  ADCSRA = (1 << ADEN) | (1 << ADIE) | (1 << ADPS2) | (1 << ADPS1) | (1 << ADPS0);
+  DIDR0 = 0xFF; /* no digital input buffers on the analog pins in use */
+  DIDR2 = 0x0F;
+  ADCSRA = (1 << ADEN) | (1 << ADIE) | ADC_PRESCALER_BITS;
 
   rig_parser_init(&parser);
+  st.version = RIG_VERSION;
   st.flags = RIG_F_RESET;
   wdt_enable(WDTO_120MS);
   sei();
   ADCSRA |= (1 << ADSC);
+  /* No status reports a channel before its first conversion (about 0.7 ms; the receive
+   * interrupt queues what arrives meanwhile). */
+  while (!adc_swept) wdt_reset();
 
   for (;;) {
     wdt_reset();

@@ -6,23 +6,36 @@
 //                          [m1 in, m1 out, …, m4 out]
 //         duty double[8]   (command: duty) duties in [0, 1] for the firmware's PWM
 // Outputs theta double[2] rad, wrench double[6] N, N·m (calibrated ADC0..7),
-//         volts double[8] V (raw), link_ok bool (connected and age ≤ timeout),
+//         volts double[8] V (raw ADC0..7), link_ok bool (connected and age ≤ timeout),
 //         age int64 ticks since the last status, heartbeat double (statuses received:
 //         wire to safety.supervisor's `sensor` with stale_ticks, a dead link then trips
 //         it), vented bool (the firmware's watchdog vented), applied bool[8] (pin states
 //         the firmware reported), errors int64 (CRC + framing errors, host and firmware),
 //         lost int64 (commands without a status), rtt double s (last round trip)
+//   with pressures: true (the four muscle pressure transducers on ADC8..11, protocol 2):
+//         pressure double[4] Pa GAUGE, muscles m1..m4 (the order and unit of
+//         sensors.pressure, so that either can feed a graph), pressure_volts double[4] V
+//         (raw ADC8..11), pressure_ok bool (all four within pressure_v_valid).
+//         A transducer outside pressure_v_valid (open wire, short) gives NaN, which the
+//         graph's on_nan check turns into a fault and the safe state.
 // Parameters: port (device, or `simavr` / `simavr:FILE.elf`: the firmware emulated
 //   in-process behind a pty), baud (1000000), command valves|duty, pwm_period s
 //   [1 ms, 100 ms] 40 ms, watchdog s [2 ms, 1 s] 50 ms (firmware), timeout s 10 ms,
-//   reconnect s 0.2 s, connect_timeout s 2 s (activate() fails without an answer), vref V 5, ft_matrix [36] (identity), ft_zero V[6] (2.5),
-//   theta_gain rad/V [2] (1), theta_zero V[2] (2.5).
+//   reconnect s 0.2 s, connect_timeout s 2 s (activate() fails without an answer), vref V 5, ft_matrix [36] (identity),
+//   ft_zero V[6] (2.5), theta_gain rad/V [2] (1), theta_zero V[2] (2.5), pressures (false), pressure_range Pa (10 bar),
+//   pressure_v_zero V[4] (0.5), pressure_v_full V[4] (4.5), pressure_v_valid V[2] ([0.25, 4.75]).
+// Firmware versions: the link decodes protocol 1 and 2 statuses. With pressures: false
+// a version-1 firmware works as before; with pressures: true, activate() refuses it
+// (it has no transducers), and a version-1 status met later (a reconnect to other
+// firmware) gives NaN pressures and pressure_ok false.
 // On a fault: one all-vent command is queued at once and sent on the next poll
 // (≤ 0.2 ms), rather than waiting for the firmware watchdog (50 ms); deactivate() sends
 // the vent frame again before closing. The firmware watchdog remains the last resort.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -63,6 +76,7 @@ class SerialBlock final : public Block {
     const auto z = c.reals("ft_zero", {.def = std::vector<double>(6, 2.5), .size = 6, .doc = "F/T zero voltages, V"});
     const auto g = c.reals("theta_gain", {.def = std::vector<double>(2, 1.0), .size = 2, .doc = "rad/V of ADC6, ADC7"});
     const auto tz = c.reals("theta_zero", {.def = std::vector<double>(2, 2.5), .size = 2, .doc = "V at theta = 0"});
+    configure_pressures(c);
     for (int i = 0; i < 36; ++i) cal_.ft_matrix[i] = m[i];
     for (int i = 0; i < 6; ++i) cal_.ft_zero_v[i] = z[i];
     for (int j = 0; j < 2; ++j) {
@@ -98,6 +112,21 @@ class SerialBlock final : public Block {
     c.output("errors", errors_, {.doc = "CRC and framing errors, host + firmware", .depends_on = std::vector<std::string>{}});
     c.output("lost", lost_, {.doc = "commands that got no status", .depends_on = std::vector<std::string>{}});
     c.output("rtt", rtt_, {.unit = "s", .doc = "round trip of the last status", .depends_on = std::vector<std::string>{}});
+    if (pressures_ || c.describing()) {
+      c.output("pressure", pressure_,
+               {.size = RIG_PRESSURES,
+                .unit = "Pa",
+                .doc = "(pressures: true) gauge, muscles m1..m4; NaN if not valid",
+                .depends_on = std::vector<std::string>{}});
+      c.output("pressure_volts", pressure_volts_,
+               {.size = RIG_PRESSURES,
+                .unit = "V",
+                .doc = "(pressures: true) raw ADC8..11",
+                .depends_on = std::vector<std::string>{}});
+      c.output("pressure_ok", pressure_ok_,
+               {.doc = "(pressures: true) all four transducers within pressure_v_valid",
+                .depends_on = std::vector<std::string>{}});
+    }
     c.use_update();
     c.drives_actuators();
   }
@@ -123,12 +152,21 @@ class SerialBlock final : public Block {
       throw std::runtime_error("rig.serial: no answer to CONFIG from '" + port_ + "' within " +
                                std::to_string(connect_timeout_s_) + " s (cable, port, baud, firmware version?)");
     }
-    while (link_->samples().try_pop(last_)) {
+    // The answer to CONFIG gives the first tick its measurements (link_ok stays false
+    // until a command's status arrives).
+    have_ = false;
+    while (link_->samples().try_pop(last_)) have_ = true;
+    if (have_ && pressures_ && last_.status.version < 2) {
+      deactivate();
+      throw std::runtime_error("rig.serial: the firmware on '" + port_ + "' speaks protocol version " +
+                               std::to_string(last_.status.version) +
+                               ", which has no pressure transducers: flash the version-2 firmware "
+                               "(docs/RIG_PROTOCOL.md) or set pressures: false");
     }
+    if (have_) cal_.apply(last_.status, reading_);
     age_count_ = timeout_ticks_ + 1;
     heartbeat_count_ = 0;
     faulted_ = false;
-    have_ = false;
   }
 
   // The outputs come from the statuses (state), the command from this tick's inputs:
@@ -161,16 +199,24 @@ class SerialBlock final : public Block {
     if (got) {
       age_count_ = 0;
       have_ = true;
-      cal_.apply(last_.status.adc, v_, w_, th_);
+      cal_.apply(last_.status, reading_);
     } else if (age_count_ < (std::int64_t{1} << 62)) {
       ++age_count_;
     }
     const auto& k = link_->counters();
-    for (int i = 0; i < 2; ++i) theta_[i] = have_ ? th_[i] : 0.0;
-    for (int i = 0; i < 6; ++i) wrench_[i] = have_ ? w_[i] : 0.0;
+    const auto& r = reading_;
+    for (int i = 0; i < 2; ++i) theta_[i] = have_ ? r.theta[i] : 0.0;
+    for (int i = 0; i < 6; ++i) wrench_[i] = have_ ? r.wrench[i] : 0.0;
     for (int i = 0; i < 8; ++i) {
-      volts_[i] = have_ ? v_[i] : 0.0;
+      volts_[i] = have_ ? r.volts[i] : 0.0;
       applied_[i] = have_ && ((last_.status.valves >> i) & 1u);
+    }
+    if (pressures_) {  // no status yet (connect_timeout 0): not measured, NaN
+      for (unsigned m = 0; m < RIG_PRESSURES; ++m) {
+        pressure_[m] = have_ ? r.pressure_pa[m] : kNaN;
+        pressure_volts_[m] = have_ ? r.volts[RIG_ADC_PRESSURE + m] : kNaN;
+      }
+      pressure_ok_ = have_ && r.pressure_ok;
     }
     link_ok_ = k.connected.load(std::memory_order_relaxed) && age_count_ <= timeout_ticks_;
     age_ = age_count_;
@@ -199,13 +245,51 @@ class SerialBlock final : public Block {
   ~SerialBlock() override { deactivate(); }
 
  private:
+  static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+  void configure_pressures(Config& c) {
+    pressures_ = c.flag(
+        "pressures", {.def = false, .doc = "the four muscle pressure transducers on ADC8..11 (firmware protocol 2)"});
+    auto& p = cal_.pressure;
+    p.range_pa = c.real("pressure_range",
+                        {.def = 10e5, .unit = "Pa", .min = 1e3, .max = 1e8, .doc = "transducer full scale, gauge"});
+    const auto vz = c.reals(
+        "pressure_v_zero",
+        {.def = std::vector<double>(4, 0.5), .min = 0.0, .max = 5.5, .size = 4, .doc = "V at 0 Pa gauge, m1..m4"});
+    const auto vf = c.reals(
+        "pressure_v_full",
+        {.def = std::vector<double>(4, 4.5), .min = 0.0, .max = 5.5, .size = 4, .doc = "V at pressure_range, m1..m4"});
+    const auto ok = c.reals("pressure_v_valid", {.def = std::vector<double>{0.25, 4.75},
+                                                 .min = 0.0,
+                                                 .max = 5.5,
+                                                 .size = 2,
+                                                 .doc = "[min, max] V of a working transducer; outside: NaN"});
+    for (unsigned k = 0; k < RIG_PRESSURES; ++k) {
+      p.v_zero[k] = vz[k];
+      p.v_full[k] = vf[k];
+      if (std::abs(vf[k] - vz[k]) < 0.1) {
+        char span[32];
+        std::snprintf(span, sizeof span, "%.3g", vf[k] - vz[k]);
+        c.error("parameters 'pressure_v_zero' and 'pressure_v_full': transducer m" + std::to_string(k + 1) + " spans " +
+                span + " V; expected at least 0.1 V between them");
+      }
+    }
+    p.v_min = ok[0];
+    p.v_max = ok[1];
+    if (ok[0] >= ok[1]) c.error("parameter 'pressure_v_valid': expected [min, max] with min < max");
+    if (pressures_ && connect_timeout_s_ <= 0)
+      c.error(
+          "parameter 'connect_timeout': pressures: true needs connect_timeout > 0 (the firmware's first answer "
+          "gives the first tick its pressures and tells its protocol version)");
+  }
+
   std::string port_, elf_;
   LinkOptions opts_;
   Calibration cal_;
-  bool duty_mode_ = false, faulted_ = false, have_ = false;
+  bool duty_mode_ = false, faulted_ = false, have_ = false, pressures_ = false;
   std::int64_t timeout_ticks_ = 10, age_count_ = 0, heartbeat_count_ = 0;
   Sample last_{};
-  double v_[8] = {}, w_[6] = {}, th_[2] = {};
+  Calibration::Reading reading_{};
   double connect_timeout_s_ = 2.0;
   std::unique_ptr<SerialLink> link_;
 #ifdef PNEUMA_RIG_HAVE_SIMAVR
@@ -213,15 +297,17 @@ class SerialBlock final : public Block {
 #endif
   Input<bool> valves_;
   Input<double> duty_;
-  Output<double> theta_, wrench_, volts_, heartbeat_, rtt_;
-  Output<bool> link_ok_, vented_, applied_;
+  Output<double> theta_, wrench_, volts_, heartbeat_, rtt_, pressure_, pressure_volts_;
+  Output<bool> link_ok_, vented_, applied_, pressure_ok_;
   Output<std::int64_t> age_, errors_, lost_;
 };
 
 }  // namespace
 
 void register_serial(Registry& r) {
-  r.add<SerialBlock>("serial", "the Mega2560 rig over USB serial: valve commands out, F/T and angles in, link health");
+  r.add<SerialBlock>(
+      "serial",
+      "the Mega2560 rig over USB serial: valve commands out, F/T, angles and muscle pressures in, link health");
 }
 
 }  // namespace pneuma::rig

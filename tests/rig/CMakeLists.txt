@@ -9,18 +9,20 @@ endif()
 
 pneuma_add_test(test_rig_protocol SOURCES test_rig_protocol.cpp test_rig_netft_codec.cpp LIBS pneuma_rig_io LABELS rig)
 pneuma_add_test(test_rig_netft SOURCES test_rig_netft.cpp LIBS pneuma_rig_io pneuma_testing LABELS rig)
+pneuma_add_test(test_rig_calibration SOURCES test_rig_calibration.cpp LIBS pneuma_rig_io pneuma_testing LABELS rig)
 
 if(PNEUMA_RIG_HAVE_SIMAVR AND PNEUMA_RIG_FIRMWARE_ELF)
-  pneuma_add_test(test_rig_firmware SOURCES test_rig_firmware.cpp LIBS pneuma_rig_io LABELS rig SERIAL)
-  pneuma_add_test(test_rig_serial SOURCES test_rig_serial.cpp LIBS pneuma_rig_io pneuma_testing LABELS rig SERIAL)
+  pneuma_add_test(test_rig_firmware SOURCES test_rig_firmware.cpp test_rig_firmware_adc.cpp LIBS pneuma_rig_io LABELS rig SERIAL)
+  pneuma_add_test(test_rig_serial SOURCES test_rig_serial.cpp test_rig_serial_pressure.cpp LIBS pneuma_rig_io pneuma_testing LABELS rig SERIAL)
   add_dependencies(test_rig_firmware pneuma_rig_firmware)
   add_dependencies(test_rig_serial pneuma_rig_firmware)
 else()
   pneuma_add_test(test_rig_firmware SOURCES test_rig_skipped.cpp LIBS pneuma_rig_io LABELS rig)
 endif()
 
-# libFuzzer on the frame and RDT decoders, 20 s (ctest -L fuzz); skips without clang's
-# fuzzer runtime.
+# libFuzzer on the frame and RDT decoders, 20 s (ctest -L fuzz), from a seed corpus of
+# valid frames of both protocol versions (written at build time by fuzz_seeds.cpp; the
+# fuzzer adds what it finds to it); skips without clang's fuzzer runtime.
 find_program(PNEUMA_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
 set(fuzz_ok OFF)
 if(PNEUMA_CLANGXX)
@@ -45,8 +47,19 @@ if(fuzz_ok)
             ${fuzz_src} ${fuzz_obj} -o ${fuzz_bin}
     DEPENDS ${fuzz_src} ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.c ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.h
     COMMENT "clang libFuzzer: rig frame and RDT decoders" VERBATIM)
-  add_custom_target(rig_fuzz_decoders ALL DEPENDS ${fuzz_bin})
-  add_test(NAME rig_fuzz_decoders COMMAND ${fuzz_bin} -max_total_time=20 -timeout=2 -rss_limit_mb=512 -print_final_stats=1)
+  set(seed_bin ${CMAKE_CURRENT_BINARY_DIR}/rig_fuzz_seeds)
+  set(seed_dir ${PROJECT_BINARY_DIR}/tests/rig_fuzz_corpus)
+  add_custom_command(OUTPUT ${seed_dir}/status_v2
+    COMMAND ${PNEUMA_CLANGXX} -std=c++20 -I${PROJECT_SOURCE_DIR}/firmware/protocol -x c++
+            ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.c -x none ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds.cpp -o ${seed_bin}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${seed_dir}
+    COMMAND ${seed_bin} ${seed_dir}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_seeds.cpp ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.c
+            ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.h
+    COMMENT "rig fuzzer seed corpus" VERBATIM)
+  add_custom_target(rig_fuzz_decoders ALL DEPENDS ${fuzz_bin} ${seed_dir}/status_v2)
+  add_test(NAME rig_fuzz_decoders COMMAND ${fuzz_bin} -max_total_time=20 -timeout=2 -rss_limit_mb=512 -print_final_stats=1
+                                          ${seed_dir})
 else()
   add_test(NAME rig_fuzz_decoders COMMAND ${CMAKE_COMMAND} -E echo
            "SKIPPED: clang with -fsanitize=fuzzer not found (apt-get install clang)")

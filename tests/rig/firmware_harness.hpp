@@ -32,11 +32,18 @@ inline std::string firmware_elf() {
 #endif
 }
 
+#define SKIP_WITHOUT_EMULATOR()                                                           \
+  do {                                                                                    \
+    if (const std::string why = ::pneuma::rig::testing::emulator_missing(); !why.empty()) \
+      GTEST_SKIP() << "emulated-firmware test skipped: " << why;                          \
+  } while (0)
+
 constexpr double kCyclesPerUs = AvrEmulator::kFrequencyHz / 1e6;
 
 struct Reply {
   rig_status status{};
   std::uint8_t seq = 0;
+  std::size_t frame_bytes = 0;        ///< the status frame's length on the wire
   std::uint64_t sent_cycle = 0;       ///< cycle the command's first byte went to the UART
   std::uint64_t last_byte_cycle = 0;  ///< cycle the status's last byte was written to UDR0
 };
@@ -97,6 +104,7 @@ class Harness {
         Reply r;
         if (e != RIG_EV_FRAME || rig_decode_status(&parser.frame, &r.status) != 0) continue;
         r.seq = parser.frame.seq;
+        r.frame_bytes = parser.frame.len + RIG_OVERHEAD;
         r.sent_cycle = sent;
         r.last_byte_cycle = b.cycle;
         replies.push_back(r);

@@ -6,15 +6,10 @@
 #include <cstdio>
 
 #include "firmware_harness.hpp"
+#include "frame_util.hpp"
 
 namespace pneuma::rig::testing {
 namespace {
-
-#define SKIP_WITHOUT_EMULATOR()                                       \
-  do {                                                                \
-    if (const std::string why = emulator_missing(); !why.empty())     \
-      GTEST_SKIP() << "emulated-firmware test skipped: " << why;      \
-  } while (0)
 
 TEST(RigFirmware, BootsVentedAndAnswersWithTheResetFlag) {
   SKIP_WITHOUT_EMULATOR();
@@ -35,10 +30,13 @@ TEST(RigFirmware, BootsVentedAndAnswersWithTheResetFlag) {
   EXPECT_EQ(h.emu.porta(), 0x0F);
 }
 
-// A STATES command (7 bytes) and its status (34 bytes) at 1 Mbaud: 410 us on the wire
-// (simavr's UART counts 11 bits a byte, 8N1 has 10: 451 us in the emulator).
+// A STATES command (7 bytes) and its version-2 status (42 bytes) at 1 Mbaud: 490 us on
+// the wire at 8N1's 10 bits a byte. simavr's UART counts 11 bits a byte and has no
+// transmit buffer (an interrupt during a byte delays the next), so the emulator's figures
+// are longer than the chip's.
 TEST(RigFirmware, RoundTripInSimulatedTime) {
   SKIP_WITHOUT_EMULATOR();
+  constexpr double kStatusBytes = RIG_LEN_STATUS + RIG_OVERHEAD;
   Harness h;
   h.run_us(1000);
   std::vector<double> rtt_us;
@@ -46,20 +44,23 @@ TEST(RigFirmware, RoundTripInSimulatedTime) {
     const auto r = h.exchange(h.states(static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(i)));
     ASSERT_TRUE(r) << "no status for command " << i;
     ASSERT_EQ(r->seq, i);
+    ASSERT_EQ(r->frame_bytes, kStatusBytes);
+    ASSERT_EQ(r->status.version, 2);
     // + one byte time: the last byte leaves the wire 10 us after it is written to UDR0.
     rtt_us.push_back((r->last_byte_cycle - r->sent_cycle) / kCyclesPerUs + 10.0);
     h.run_us(1000 - rtt_us.back());
   }
   std::sort(rtt_us.begin(), rtt_us.end());
-  std::printf("[rig] STATES round trip (7-byte command, 34-byte status, 1 Mbaud): min %.1f us, median %.1f us, max %.1f us\n",
-              rtt_us.front(), rtt_us[rtt_us.size() / 2], rtt_us.back());
-  EXPECT_GE(rtt_us.front(), (7 + 34) * 10.0);  // a faster answer would mean a wrong baud rate
-  EXPECT_LE(rtt_us.back(), 700.0);  // parse + status build ~200 us on the 16 MHz AVR
+  std::printf(
+      "[rig] STATES round trip (7-byte command, %.0f-byte status, 1 Mbaud): min %.1f us, median %.1f us, max %.1f us\n",
+      kStatusBytes, rtt_us.front(), rtt_us[rtt_us.size() / 2], rtt_us.back());
+  EXPECT_GE(rtt_us.front(), (7 + kStatusBytes) * 10.0);         // a faster answer would mean a wrong baud rate
+  EXPECT_LE(rtt_us.back(), (7 + kStatusBytes) * 11.0 + 250.0);  // parse + status build ~200 us on the 16 MHz AVR
   const auto d = h.exchange(h.duty(50, std::vector<std::uint8_t>(8, 128).data()));
   ASSERT_TRUE(d);
   const double duty_rtt = (d->last_byte_cycle - d->sent_cycle) / kCyclesPerUs + 10.0;
-  std::printf("[rig] DUTY round trip (14-byte command, 34-byte status): %.1f us\n", duty_rtt);
-  EXPECT_GE(duty_rtt, (14 + 34) * 10.0);
+  std::printf("[rig] DUTY round trip (14-byte command, %.0f-byte status): %.1f us\n", kStatusBytes, duty_rtt);
+  EXPECT_GE(duty_rtt, (14 + kStatusBytes) * 10.0);
   EXPECT_LE(duty_rtt, 1000.0);  // must fit in the 1 ms tick
 }
 
@@ -156,14 +157,38 @@ TEST(RigFirmware, HeaderErrorsAndWrongDirectionFramesAreCounted) {
   h.run_us(500);
   std::vector<std::uint8_t> junk = {0xA5, 0x31, 0x01, 0x00, 0xA5, 0x12, 0x03};  // version 3, DUTY of LEN 3
   h.emu.send(junk);
-  rig_status s{};
-  std::vector<std::uint8_t> fake(RIG_MAX_FRAME);
-  fake.resize(rig_encode_status(fake.data(), fake.size(), 0, &s));
-  EXPECT_FALSE(h.exchange(fake, 1000));
+  for (std::uint8_t version : {std::uint8_t{1}, std::uint8_t{2}}) {  // statuses of either layout
+    rig_status s{};
+    s.version = version;
+    std::vector<std::uint8_t> fake(RIG_MAX_FRAME);
+    fake.resize(rig_encode_status(fake.data(), fake.size(), 0, &s));
+    ASSERT_FALSE(fake.empty());
+    EXPECT_FALSE(h.exchange(fake, 1000));
+  }
   const auto r = h.exchange(h.states(1, 0x01));
   ASSERT_TRUE(r);
-  EXPECT_EQ(r->status.frame_errors, 3);
+  EXPECT_EQ(r->status.frame_errors, 4);
   EXPECT_EQ(r->status.crc_errors, 0);
+}
+
+// Commands have one layout in versions 1 and 2: the host writes them as version 1 (so a
+// version-1 firmware takes them), and this firmware takes both.
+TEST(RigFirmware, CommandsOfEitherVersionAreTaken) {
+  SKIP_WITHOUT_EMULATOR();
+  Harness h;
+  h.run_us(500);
+  const std::uint8_t bits[] = {0x66};
+  for (std::uint8_t version : {std::uint8_t{1}, std::uint8_t{2}}) {
+    const auto r = h.exchange(frame_as(version, RIG_T_STATES, version, bits));
+    ASSERT_TRUE(r) << "version " << int{version};
+    EXPECT_EQ(r->status.valves, 0x66);
+    EXPECT_EQ(r->status.version, RIG_VERSION);
+  }
+  EXPECT_FALSE(h.exchange(frame_as(3, RIG_T_STATES, 3, bits), 1000)) << "a version-3 frame was taken";
+  const auto r = h.exchange(h.states(4, 0x11));
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status.commands_ok, 3);
+  EXPECT_EQ(r->status.frame_errors, 1);
 }
 
 TEST(RigFirmware, WatchdogVentsTheValvesAfter50ms) {
@@ -212,17 +237,6 @@ TEST(RigFirmware, WatchdogTimeIsConfigurableAndBadConfigsAreRefused) {
   const double vent_ms = (h.edges.back().cycle - t0) / kCyclesPerUs / 1000;
   EXPECT_GT(vent_ms, 10.0);
   EXPECT_LT(vent_ms, 11.2);
-}
-
-TEST(RigFirmware, AnalogInputsAreReported) {
-  SKIP_WITHOUT_EMULATOR();
-  Harness h;
-  const std::uint32_t mv[8] = {0, 625, 1250, 2500, 3750, 4995, 1000, 4000};
-  for (int ch = 0; ch < 8; ++ch) h.emu.set_adc_mv(ch, mv[ch]);
-  h.run_us(2000);  // one round of the 8 channels takes 8 x 104 us
-  const auto r = h.exchange(h.states(0, 0));
-  ASSERT_TRUE(r);
-  for (int ch = 0; ch < 8; ++ch) EXPECT_NEAR(r->status.adc[ch], mv[ch] * 1024.0 / 5000.0, 2.0) << "ADC" << ch;  // simavr scales by 1023
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 
 #include "firmware_harness.hpp"
 #include "graph_fixture.hpp"
-#include "pneuma/core/runner.hpp"
+#include "paced_run.hpp"
 #include "serial_link.hpp"
 #include "sim/emulated_rig.hpp"
 
@@ -111,20 +111,10 @@ blocks:
   rig: {type: rig.serial, params: {port: simavr}, inputs: {valves: sup.valves}}
 log: {signals: [sup.valves, sup.tripped, rig.applied, rig.link_ok, rig.age, rig.errors, rig.rtt, rig.wrench]}
 )");
-  MemorySink sink;
-  RunOptions ro;
-  ro.ticks = 3000;
-  ro.pacing = Pacing::pace;
-  ro.sink = &sink;
-  Diagnostics d;
-  ro.columns = log_columns(*g, d);
-  const RunResult r = pneuma::run_graph(*g, ro);
-  ASSERT_FALSE(r.faulted) << r.reason;
-  auto col = [&](const std::string& name) -> const std::vector<double>& {
-    const auto it = std::find(sink.names.begin(), sink.names.end(), name);
-    if (it == sink.names.end()) throw std::out_of_range(name);
-    return sink.columns[it - sink.names.begin()];
-  };
+  testing::PacedRun run;
+  testing::run_paced(*g, 3000, run);
+  ASSERT_FALSE(run.result.faulted) << run.result.reason;
+  auto col = [&](const std::string& name) -> const std::vector<double>& { return run.col(name); };
   const auto& ok = col("rig.link_ok");
   const auto& tripped = col("sup.tripped");
   std::size_t ok_ticks = 0, match = 0, compared = 0, switches = 0;

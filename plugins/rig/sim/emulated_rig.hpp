@@ -9,20 +9,31 @@
 #include <string>
 #include <thread>
 
+#include "sim/avr_emulator.hpp"
+#include "sim/pty.hpp"
+
 namespace pneuma::rig {
 
 class EmulatedRig {
  public:
+  static constexpr int kAnalogChannels = AvrEmulator::kAnalogChannels;
+  /// The analog inputs at start: ADC0..7 at 2.5 V (zero wrench and angles with
+  /// rig.serial's default calibration), ADC8..11 at 0.5 V (the pressure transducers'
+  /// zero: vented muscles), ADC12..15 at 0 V.
+  static double initial_analog_v(int ch) { return ch < 8 ? 2.5 : ch < 12 ? 0.5 : 0.0; }
+
   /// Loads the ELF, opens the pty and starts the emulator; throws std::runtime_error.
-  explicit EmulatedRig(const std::string& elf_path, std::uint32_t adc_mv = 2500);
+  explicit EmulatedRig(const std::string& elf_path);
   ~EmulatedRig();
   EmulatedRig(const EmulatedRig&) = delete;
   EmulatedRig& operator=(const EmulatedRig&) = delete;
 
   /// The slave side of the pty, e.g. /dev/pts/3.
-  const std::string& port() const { return slave_path_; }
-  /// Analog input ch (0..7) in millivolts, applied within one slice (200 us).
-  void set_adc_mv(int ch, std::uint32_t mv) { adc_mv_[ch & 7].store(mv, std::memory_order_relaxed); }
+  const std::string& port() const { return pty_.slave_path(); }
+  /// Holds analog input ch (0..15) at `volts` from the next slice (200 us) on; any thread.
+  /// Throws std::out_of_range for another channel, std::invalid_argument for a
+  /// non-finite value (AvrEmulator::set_analog_v clamps to 0..5 V).
+  void set_analog_v(int ch, double volts);
   /// The PORTA (valve) state, bit k = valve k.
   std::uint8_t valves() const { return valves_.load(std::memory_order_relaxed); }
   /// How far the emulator is behind the wall clock at worst, s.
@@ -32,9 +43,8 @@ class EmulatedRig {
  private:
   void run(const std::string& elf);
 
-  int master_ = -1, slave_keep_ = -1;
-  std::string slave_path_;
-  std::array<std::atomic<std::uint32_t>, 8> adc_mv_{};
+  Pty pty_;
+  std::array<std::atomic<double>, kAnalogChannels> analog_v_{};
   std::atomic<std::uint8_t> valves_{0};
   std::atomic<double> worst_lag_s_{0.0}, sim_s_{0.0};
   std::atomic<bool> stop_{false}, ready_{false};

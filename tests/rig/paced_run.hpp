@@ -1,0 +1,39 @@
+// A graph run paced to the wall clock into memory, for the rig tests that talk to an
+// emulated rig in real time.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pneuma/core/graph.hpp"
+#include "pneuma/core/logger.hpp"
+#include "pneuma/core/runner.hpp"
+
+namespace pneuma::rig::testing {
+
+struct PacedRun {
+  MemorySink sink;
+  RunResult result;
+
+  const std::vector<double>& col(const std::string& name) const {
+    const auto it = std::find(sink.names.begin(), sink.names.end(), name);
+    if (it == sink.names.end()) throw std::out_of_range("no logged column " + name);
+    return sink.columns[it - sink.names.begin()];
+  }
+};
+
+/// Runs `ticks` ticks paced; throws what activate() throws.
+inline void run_paced(Graph& g, std::int64_t ticks, PacedRun& out) {
+  RunOptions ro;
+  ro.ticks = ticks;
+  ro.pacing = Pacing::pace;
+  ro.sink = &out.sink;
+  Diagnostics d;
+  ro.columns = log_columns(g, d);
+  out.result = run_graph(g, ro);
+}
+
+}  // namespace pneuma::rig::testing
