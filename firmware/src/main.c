@@ -26,7 +26,7 @@
 
 #include "rig_protocol.h"
 
-#define RX_RING 64u /* power of two */
+#define RX_RING 256u /* power of two; holds a burst of 36 commands (after a host or USB stall) */
 
 static volatile uint8_t rx_ring[RX_RING];
 static volatile uint8_t rx_head, rx_tail;

@@ -191,6 +191,27 @@ TEST(RigFirmware, CommandsOfEitherVersionAreTaken) {
   EXPECT_EQ(r->status.frame_errors, 1);
 }
 
+// After a stall the host (or the USB adapter) can deliver commands back to back: each
+// is answered by a 42-byte status while the next ones arrive at the line rate, so the
+// receive ring must hold the burst (30 commands of 7 bytes here) until they are parsed.
+TEST(RigFirmware, ABurstOfCommandsIsAnsweredWithoutOverrun) {
+  SKIP_WITHOUT_EMULATOR();
+  Harness h;
+  h.run_us(1000);
+  std::vector<std::uint8_t> burst;
+  for (int i = 0; i < 30; ++i) {
+    const auto f = h.states(static_cast<std::uint8_t>(i), static_cast<std::uint8_t>(i));
+    burst.insert(burst.end(), f.begin(), f.end());
+  }
+  h.emu.send(burst);
+  h.run_us(30000);
+  ASSERT_EQ(h.replies.size(), 30u);
+  for (int i = 0; i < 30; ++i) EXPECT_EQ(h.replies[i].seq, i);
+  EXPECT_EQ(h.replies.back().status.frame_errors, 0);
+  EXPECT_EQ(h.replies.back().status.crc_errors, 0);
+  EXPECT_EQ(h.replies.back().status.commands_ok, 30);
+}
+
 TEST(RigFirmware, WatchdogVentsTheValvesAfter50ms) {
   SKIP_WITHOUT_EMULATOR();
   Harness h;
