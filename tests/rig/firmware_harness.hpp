@@ -74,6 +74,13 @@ class Harness {
     pump(start);
   }
 
+  /// The firmware's status as one more STATES command (all vented) reads it; a status
+  /// of version 0 when none came.
+  rig_status counters(std::uint8_t seq) {
+    const auto r = exchange(states(seq, RIG_VENT_MASK));
+    return r ? r->status : rig_status{};
+  }
+
   std::vector<std::uint8_t> states(std::uint8_t seq, std::uint8_t bits) {
     std::vector<std::uint8_t> f(RIG_MAX_FRAME);
     f.resize(rig_encode_states(f.data(), f.size(), seq, bits));

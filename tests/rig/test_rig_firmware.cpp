@@ -165,10 +165,10 @@ TEST(RigFirmware, HeaderErrorsAndWrongDirectionFramesAreCounted) {
     ASSERT_FALSE(fake.empty());
     EXPECT_FALSE(h.exchange(fake, 1000));
   }
-  const auto r = h.exchange(h.states(1, 0x01));
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status.frame_errors, 4);
-  EXPECT_EQ(r->status.crc_errors, 0);
+  const rig_status c = h.counters(1);
+  ASSERT_EQ(c.version, RIG_VERSION);
+  EXPECT_EQ(c.frame_errors, 4);
+  EXPECT_EQ(c.crc_errors, 0);
 }
 
 // Commands have one layout in versions 1 and 2: the host writes them as version 1 (so a
@@ -184,11 +184,7 @@ TEST(RigFirmware, CommandsOfEitherVersionAreTaken) {
     EXPECT_EQ(r->status.valves, 0x66);
     EXPECT_EQ(r->status.version, RIG_VERSION);
   }
-  EXPECT_FALSE(h.exchange(frame_as(3, RIG_T_STATES, 3, bits), 1000)) << "a version-3 frame was taken";
-  const auto r = h.exchange(h.states(4, 0x11));
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status.commands_ok, 3);
-  EXPECT_EQ(r->status.frame_errors, 1);
+  EXPECT_EQ(h.counters(3).commands_ok, 3);  // (a version-3 frame is refused: the test above)
 }
 
 // After a stall the host (or the USB adapter) can deliver commands back to back: each

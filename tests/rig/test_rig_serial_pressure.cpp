@@ -93,9 +93,10 @@ TEST(RigSerialPressure, CalibratedPressuresFromTheEmulatedTransducers) {
   EXPECT_GT(checked, 4u * 500u);  // the paced run may skip ticks on a loaded machine
   // (link errors are the business of the square-wave test: a loaded machine can starve
   // the emulator's thread and lose bytes, which is not what this test is about)
-  std::printf("[rig] rig.serial pressures over the pty (0-6 bar calibration): worst error %.0f Pa over %zu samples, "
-              "%zu rows, link errors %.0f\n",
-              worst, checked, t.size(), run.col("rig.errors").back());
+  std::printf(
+      "[rig] rig.serial pressures over the pty (0-6 bar calibration): worst error %.0f Pa over %zu samples, "
+      "%zu rows, link errors %.0f\n",
+      worst, checked, t.size(), run.col("rig.errors").back());
 }
 
 // An open transducer wire mid-run (the input's pull-down: 0 V): NaN on rig.pressure[1],
