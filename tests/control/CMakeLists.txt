@@ -13,12 +13,14 @@ pneuma_add_test(test_control_graph
   LABELS control graph)
 
 # Acceptance on the ideal servo (plant.servo) and on the pneumatic wrist: need the plant,
-# sensors and valve_pwm plugins.
+# sensors, valve_pwm and pneumatic plugins (and the reproduction's metrics).
 if(TARGET pneuma_plant)
   pneuma_add_test(test_control_servo SOURCES test_graph_servo.cpp LIBS pneuma_testing LABELS control graph)
 endif()
-if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm)
-  pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp LIBS pneuma_testing LABELS control graph slow)
+if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm AND TARGET pneuma_pneumatic
+   AND TARGET pneuma_reproduce)
+  pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp test_graph_wrist_contact.cpp
+    LIBS pneuma_testing pneuma_reproduce LABELS control graph slow)
 endif()
 
 # No heap allocation while the paper's graphs step (needs every plugin of the loop).

@@ -67,24 +67,17 @@ TEST(ContactJudger, WorkingLeavesWhenNothingIsFeltAndXrFellBehindWhereTheSurface
 }
 
 TEST(ContactJudger, WorkingHoldsABouncedWristThatTheImpedanceLeadsBack) {
-  // After an impact F_r > 0 puts x_r = x − Δx' ahead of the separated wrist: no release,
-  // even 3 mm behind the last-felt point.
-  J j(J::Mode::working, 0.2, 0.1, 0, 1e-3, 1, 1);
-  EXPECT_TRUE(j.step(20.0, 0.0300, 0.0100, 0.0050));
-  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0070, 0.0072));
-  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0071, 0.0073));
-  EXPECT_FALSE(j.step(0.0, 0.0300, 0.0071, 0.0071));  // the reference stops leading: let go
-}
-
-TEST(ContactJudger, WorkingLeavesOnlyWhenTheSurfaceSeemsGoneForReleaseTicksInARow) {
+  // After an impact (F_r > 0) the wrist bounces 3 mm off; the impedance first pulls x_r
+  // back, then leads the wrist back to the surface (x_r(k−1) ahead of x(k−1)): no release.
   J j(J::Mode::working, 0.2, 0.1, 0, 1e-3, 3, 1);
-  EXPECT_TRUE(j.step(0.3, 0.0300, 0.0100, 0.0100));
-  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0080, 0.0080));   // gone for 1 tick
-  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0080, 0.0080));   // 2
-  EXPECT_TRUE(j.step(0.3, 0.0300, 0.0100, 0.0100));   // felt again: the count restarts
-  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0080, 0.0080));
-  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0080, 0.0080));
-  EXPECT_FALSE(j.step(0.0, 0.0300, 0.0080, 0.0080));  // 3 in a row: leaves
+  EXPECT_TRUE(j.step(20.0, 0.0300, 0.0100, 0.0100));  // enters; x_r(0) = 5 mm (pulled back)
+  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0070, 0.0050));   // off the surface: seems gone (1)
+  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0070, 0.0060));   // (2)
+  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0071, 0.0073));   // x_r(2) = 7.3 mm leads x(2) = 7 mm
+  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0073, 0.0074));
+  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0073, 0.0073));   // level: seems gone again (1)
+  EXPECT_TRUE(j.step(0.0, 0.0300, 0.0073, 0.0073));   // (2)
+  EXPECT_FALSE(j.step(0.0, 0.0300, 0.0073, 0.0073));  // (3): the impedance gave up leading
 }
 
 TEST(ContactJudger, WorkingFollowsASurfaceThatPushesTheWristBackAndIsFeltOnlyFaintly) {

@@ -74,3 +74,33 @@ TEST(ValveAntagonist, CoContractionAtZeroCommandAndClamping) {
   EXPECT_DOUBLE_EQ(d[6], 1.0);  // 0.3 + 0.8 clipped
   EXPECT_DOUBLE_EQ(d[4], 0.0);  // 0.3 − 0.8 clipped
 }
+
+// ---- valve_pwm.modes: fill / hold / vent per muscle ----
+#include "pneuma/model/valves.hpp"
+
+TEST(ValvePwmModes, FillHoldAndVentPerMuscleWithTheMinimumPulse) {
+  ModePwm pwm;
+  pwm.configure(20, 3);  // 20 ms period, 3 ms minimum pulse
+  // m1 fills at 50 %, m2 holds, m3 vents at 25 %, m4 asks for 10 % (2 ticks < 3: rounded to 3)
+  std::array<int, 8> open{};
+  for (int k = 0; k < 20; ++k) {
+    const auto v = pwm.step({0.5, 0.0, -0.25, 0.1});
+    for (int j = 0; j < 8; ++j) open[j] += v[j];
+    if (k == 0) EXPECT_TRUE(v[0] && !v[1] && !v[2] && !v[3] && !v[4] && v[5] && v[6] && !v[7]);
+  }
+  EXPECT_EQ(open, (std::array<int, 8>{10, 0, 0, 0, 0, 5, 3, 0}));
+  // A command changed within a period waits for the next one.
+  const auto v = pwm.step({-1.0, 1.0, 0.0, 0.0});
+  EXPECT_TRUE(!v[0] && v[1] && v[2] && !v[3] && !v[4] && !v[5]);
+}
+
+TEST(ValvePwmModes, NanHoldsAndTheSwitchCounterCountsEveryChange) {
+  ModePwm pwm;
+  pwm.configure(10, 2);
+  pneuma::model::SwitchCounter count;
+  for (int k = 0; k < 100; ++k) count.count(pwm.step({0.5, std::nan(""), 0.0, -0.2}));
+  // m1 inlet: 10 periods of one 5-tick pulse = 20 changes; m4 exhaust: one 2-tick pulse per period
+  EXPECT_EQ(count.switches(), (std::array<std::int64_t, 8>{20, 0, 0, 0, 0, 0, 0, 20}));
+  EXPECT_EQ(pneuma::model::safe_valves(true), (pneuma::model::Valves{false, true, false, true, false, true, false, true}));
+  EXPECT_EQ(pneuma::model::safe_valves(false), pneuma::model::Valves{});
+}
