@@ -75,7 +75,10 @@ TEST(AngleController, DryFrictionFeedforwardFollowsTheReferenceSpeedAndFadesOutI
   // the feedforward is τ_c + p̄ μ_b π r0² Σ|dL/dθ| at full slip.
   pn::AxisCommand cmd;
   double th = 0.0;
-  for (int k = 0; k < 500; ++k) cmd = c.step(th += 0.5e-3, th, 0.0, false);
+  for (int k = 0; k < 500; ++k) {
+    th += 0.5e-3;
+    cmd = c.step(th, th, 0.0, false);
+  }
   const double dry = p.coulomb + p.p_mean * pair().friction_per_pa(th);
   EXPECT_NEAR(cmd.torque, dry, 1e-6);
   // In contact it decays as exp(−t/contact_fade), whatever θ_r does.
