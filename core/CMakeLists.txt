@@ -19,6 +19,7 @@ target_compile_definitions(pneuma_api INTERFACE PNEUMA_API_DIGEST="${api_digest}
 # pneuma_core: graph loading, validation, scheduling, plugins, logging, running.
 add_library(pneuma_core STATIC
   src/diagnostics.cpp
+  src/files.cpp
   src/yaml_tree.cpp
   src/units.cpp
   src/graph_spec.cpp
@@ -27,12 +28,14 @@ add_library(pneuma_core STATIC
   src/graph_build.cpp
   src/graph.cpp
   src/plugin_loader.cpp
+  src/elf_exports.cpp
   src/logger.cpp
   src/runner.cpp
   src/realtime.cpp
   src/describe.cpp
   src/swap.cpp
   src/control_server.cpp
+  src/control_client.cpp
 )
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_compile_definitions(pneuma_core PUBLIC BOOST_DLL_USE_STD_FS)

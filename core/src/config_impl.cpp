@@ -92,7 +92,11 @@ double ConfigImpl::real(std::string_view name, const Real& spec) {
     bad(*v, name, why + ", got '" + v->scalar + "'");
     return fallback;
   }
-  if (std::isnan(*x) || *x < spec.min || *x > spec.max) {
+  if (!std::isfinite(*x)) {
+    bad(*v, name, "value " + v->scalar + " is not a finite number" + (spec.unit.empty() ? "" : " in " + spec.unit));
+    return fallback;
+  }
+  if (*x < spec.min || *x > spec.max) {
     bad(*v, name, "value " + v->scalar + " is out of range " + range_str(spec.min, spec.max) +
                       (spec.unit.empty() ? "" : " " + spec.unit));
     return fallback;
@@ -190,7 +194,11 @@ std::vector<double> ConfigImpl::reals(std::string_view name, const Reals& spec) 
       bad(e, name, (why.empty() ? std::string("expected a number") : why) + ", got '" + e.scalar + "'");
       return fallback;
     }
-    if (std::isnan(*x) || *x < spec.min || *x > spec.max) {
+    if (!std::isfinite(*x)) {
+      bad(e, name, "element " + e.scalar + " is not a finite number");
+      return fallback;
+    }
+    if (*x < spec.min || *x > spec.max) {
       bad(e, name, "element " + e.scalar + " is out of range " + range_str(spec.min, spec.max));
       return fallback;
     }

@@ -1,31 +1,26 @@
 #include "pneuma/core/control_server.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
-#include <sys/un.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
 
-#include "pneuma/core/swap.hpp"
+#include "control_socket.hpp"
 #include "pneuma/core/units.hpp"
 
 namespace pneuma {
 
-namespace {
+using Clock = std::chrono::steady_clock;
 
-sockaddr_un address(const std::string& path) {
-  sockaddr_un a{};
-  a.sun_family = AF_UNIX;
-  if (path.size() >= sizeof a.sun_path) throw std::runtime_error("control socket path too long: '" + path + "'");
-  std::memcpy(a.sun_path, path.c_str(), path.size() + 1);
-  return a;
-}
+namespace {
 
 std::vector<std::string> words(const std::string& line) {
   std::vector<std::string> w;
@@ -34,38 +29,68 @@ std::vector<std::string> words(const std::string& line) {
   return w;
 }
 
+int ms_until(Clock::time_point t, Clock::time_point now) {
+  if (t <= now) return 0;
+  return static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(t - now).count()) + 1;
+}
+
 }  // namespace
 
+struct ControlServer::Client {
+  enum class State { reading, waiting, writing, closed };
+  int fd = -1;
+  State state = State::reading;
+  std::string in, out;
+  std::size_t sent = 0;
+  Clock::time_point deadline;
+  bool wants_status = false;  // deferred while a swap is in flight
+};
+
+struct ControlServer::InFlight {
+  std::unique_ptr<SwapPlan> plan;
+  Client* client = nullptr;  // null once it hung up: the swap still completes
+  std::int64_t requested = 0;
+  std::string kind, block, params_text;
+  Clock::time_point deadline;
+};
+
 ControlServer::ControlServer(Graph& g, std::string path) : g_(g), path_(std::move(path)) {
-  const sockaddr_un a = address(path_);
+  const sockaddr_un a = detail::socket_address(path_);
   struct stat st {};
   if (::lstat(path_.c_str(), &st) == 0) {
     if (!S_ISSOCK(st.st_mode)) throw std::runtime_error("control socket '" + path_ + "': a file of another kind is there");
-    int probe = ::socket(AF_UNIX, SOCK_STREAM, 0);
+    int probe = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
     const bool alive = ::connect(probe, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0;
     ::close(probe);
     if (alive) throw std::runtime_error("control socket '" + path_ + "' is in use by another run");
-    ::unlink(path_.c_str());
+    ::unlink(path_.c_str());  // left behind by a run that was killed
   }
-  fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
   if (fd_ < 0) throw std::runtime_error(std::string("control socket: ") + std::strerror(errno));
   const mode_t old = ::umask(0177);  // the socket is created 0600
   const int rc = ::bind(fd_, reinterpret_cast<const sockaddr*>(&a), sizeof a);
   ::umask(old);
-  if (rc != 0 || ::listen(fd_, 4) != 0) {
+  if (rc != 0 || ::listen(fd_, kMaxClients) != 0) {
     const std::string why = std::strerror(errno);
     ::close(fd_);
     throw std::runtime_error("control socket '" + path_ + "': " + why);
   }
-  if (::pipe(wake_) != 0) throw std::runtime_error("control socket: pipe failed");
+  if (::stat(path_.c_str(), &st) == 0) ino_ = st.st_ino;
+  if (::pipe2(wake_, O_CLOEXEC) != 0) {
+    ::close(fd_);
+    ::unlink(path_.c_str());
+    throw std::runtime_error("control socket: pipe failed");
+  }
 }
 
 ControlServer::~ControlServer() {
   stop();
+  for (auto& p : abandoned_) g_.retire(std::move(p));
   if (fd_ >= 0) ::close(fd_);
   for (int f : wake_)
     if (f >= 0) ::close(f);
-  ::unlink(path_.c_str());
+  struct stat st {};
+  if (::lstat(path_.c_str(), &st) == 0 && S_ISSOCK(st.st_mode) && st.st_ino == ino_) ::unlink(path_.c_str());
 }
 
 void ControlServer::start() { thread_ = std::thread([this] { serve(); }); }
@@ -83,118 +108,241 @@ std::vector<Event> ControlServer::events() const {
 }
 
 void ControlServer::serve() {
+  std::vector<pollfd> p;
   for (;;) {
-    pollfd p[2] = {{fd_, POLLIN, 0}, {wake_[0], POLLIN, 0}};
-    if (::poll(p, 2, -1) < 0) {
-      if (errno == EINTR) continue;
-      return;
+    const auto now = Clock::now();
+    int timeout = -1;
+    for (const auto& c : clients_)
+      if (c->state == Client::State::reading || c->state == Client::State::writing) {
+        const int t = ms_until(c->deadline, now);
+        timeout = timeout < 0 ? t : std::min(timeout, t);
+      }
+    if (in_flight_) timeout = timeout < 0 ? 1 : std::min(timeout, 1);  // the commit comes at a tick boundary
+    p.assign({{fd_, POLLIN, 0}, {wake_[0], POLLIN, 0}});
+    for (const auto& c : clients_)
+      p.push_back({c->fd, static_cast<short>(c->state == Client::State::reading   ? POLLIN
+                                             : c->state == Client::State::writing ? POLLOUT
+                                                                                  : 0),
+                   0});
+    if (::poll(p.data(), p.size(), timeout) < 0 && errno != EINTR) break;
+    if (p[1].revents) break;
+    const std::size_t polled = clients_.size();
+    for (std::size_t i = 0; i < polled; ++i) {
+      Client& c = *clients_[i];
+      const short ev = p[i + 2].revents;
+      if (c.state == Client::State::reading && (ev & (POLLIN | POLLHUP | POLLERR))) read_from(c);
+      else if (c.state == Client::State::writing && (ev & (POLLOUT | POLLHUP | POLLERR))) write_to(c);
+      else if (c.state == Client::State::waiting && (ev & (POLLHUP | POLLERR))) c.state = Client::State::closed;
     }
-    if (p[1].revents) return;
-    if (!(p[0].revents & POLLIN)) continue;
-    const int c = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
-    if (c < 0) continue;
-    std::string line;
-    char buf[512];
-    pollfd cp{c, POLLIN, 0};
-    while (line.find('\n') == std::string::npos && line.size() < 65536 && ::poll(&cp, 1, 2000) > 0) {
-      const ssize_t n = ::read(c, buf, sizeof buf);
-      if (n <= 0) break;
-      line.append(buf, static_cast<std::size_t>(n));
+    if (p[0].revents & POLLIN) accept_clients();
+    poll_swap(false);
+    const auto later = Clock::now();
+    for (auto& c : clients_) {
+      if (c->wants_status && !in_flight_) {
+        c->wants_status = false;
+        reply(*c, status());
+      }
+      if (later < c->deadline) continue;
+      if (c->state == Client::State::reading)
+        reply(*c, "error: no whole request line within " + std::to_string(kRequestMs) + " ms");
+      else if (c->state == Client::State::writing)
+        c->state = Client::State::closed;  // it does not read its answer: drop it
     }
-    if (auto nl = line.find('\n'); nl != std::string::npos) line.resize(nl);
-    std::string answer;
-    try {
-      answer = handle(line);
-    } catch (const std::exception& e) {
-      answer = std::string("error: ") + e.what();
+    // closed clients go; a swap in flight for one of them completes without an answer
+    for (auto it = clients_.begin(); it != clients_.end();) {
+      if ((*it)->state != Client::State::closed) {
+        ++it;
+        continue;
+      }
+      if (in_flight_ && in_flight_->client == it->get()) in_flight_->client = nullptr;
+      ::close((*it)->fd);
+      it = clients_.erase(it);
     }
-    answer += '\n';
-    for (std::size_t off = 0; off < answer.size();) {
-      const ssize_t n = ::write(c, answer.data() + off, answer.size() - off);
-      if (n <= 0) break;
-      off += static_cast<std::size_t>(n);
+  }
+  poll_swap(true);
+  for (auto& c : clients_) {
+    if (c->state == Client::State::writing) write_to(*c);  // one try, never blocking
+    ::close(c->fd);
+  }
+  clients_.clear();
+}
+
+void ControlServer::accept_clients() {
+  for (;;) {
+    const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
+    if (fd < 0) return;
+    std::string why;
+    if (clients_.size() >= static_cast<std::size_t>(kMaxClients)) {
+      const std::string busy = "error: busy: " + std::to_string(kMaxClients) + " requests are being served; try again\n";
+      [[maybe_unused]] auto n = ::send(fd, busy.data(), busy.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+      ::close(fd);
+      continue;
     }
-    ::close(c);
+    auto c = std::make_unique<Client>();
+    c->fd = fd;
+    c->deadline = Clock::now() + std::chrono::milliseconds(kRequestMs);
+    Client& ref = *c;
+    clients_.push_back(std::move(c));
+    if (!detail::peer_allowed(fd, "client", why)) reply(ref, "error: refused: " + why);
   }
 }
 
-std::string ControlServer::handle(const std::string& line) {
-  const auto w = words(line);
-  if (w.empty()) return "error: empty request; expected swap, set or status";
-  if (w[0] == "status") return status();
-  if (w[0] == "swap") {
-    if (w.size() < 3) return "error: usage: swap BLOCK TYPE [KEY=VALUE]... [library=PATH]";
-    std::vector<std::string> kv;
-    std::string library;
-    for (std::size_t i = 3; i < w.size(); ++i) {
-      if (w[i].rfind("library=", 0) == 0) library = w[i].substr(8);
-      else kv.push_back(w[i]);
+void ControlServer::read_from(Client& c) {
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = ::recv(c.fd, buf, sizeof buf, MSG_DONTWAIT);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
+    if (n <= 0) {  // the client shut its side: what it sent is the request
+      if (c.in.empty()) c.state = Client::State::closed;
+      else request(c, c.in);
+      return;
     }
-    return do_swap(w[1], w[2] == "-" ? "" : w[2], kv, library, "swap");
+    c.in.append(buf, static_cast<std::size_t>(n));
+    if (const auto nl = c.in.find('\n'); nl != std::string::npos) {
+      c.in.resize(nl);
+      request(c, c.in);
+      return;
+    }
+    if (c.in.size() > kMaxLine) {
+      reply(c, "error: request longer than " + std::to_string(kMaxLine) + " bytes");
+      return;
+    }
   }
-  if (w[0] == "set") {
-    if (w.size() < 2) return "error: usage: set BLOCK.PARAM=VALUE...";
+}
+
+void ControlServer::write_to(Client& c) {
+  while (c.sent < c.out.size()) {
+    const ssize_t n = ::send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
+    if (n <= 0) break;  // EPIPE, ECONNRESET: the client is gone
+    c.sent += static_cast<std::size_t>(n);
+  }
+  c.state = Client::State::closed;
+}
+
+void ControlServer::reply(Client& c, const std::string& text) {
+  c.out = text + "\n";
+  c.sent = 0;
+  c.state = Client::State::writing;
+  c.deadline = Clock::now() + std::chrono::milliseconds(kAnswerMs);
+  write_to(c);
+}
+
+void ControlServer::request(Client& c, const std::string& line) {
+  c.state = Client::State::waiting;
+  try {
+    const auto w = words(line);
+    if (w.empty()) return reply(c, "error: empty request; expected swap, set or status");
+    if (w[0] == "status") {
+      if (in_flight_) c.wants_status = true;  // answered once the swap is through
+      else reply(c, status());
+      return;
+    }
+    if (w[0] != "swap" && w[0] != "set") return reply(c, "error: unknown request '" + w[0] + "'; expected swap, set or status");
+    if (in_flight_) return reply(c, "error: another swap is pending");
+    if (w[0] == "swap") {
+      if (w.size() < 3) return reply(c, "error: usage: swap BLOCK TYPE [KEY=VALUE]... [library=PATH]");
+      std::vector<std::string> kv;
+      std::string library;
+      for (std::size_t i = 3; i < w.size(); ++i) {
+        if (w[i].rfind("library=", 0) == 0) library = w[i].substr(8);
+        else kv.push_back(w[i]);
+      }
+      return start_swap(c, w[1], w[2] == "-" ? "" : w[2], kv, library, "swap");
+    }
+    if (w.size() < 2) return reply(c, "error: usage: set BLOCK.PARAM=VALUE...");
     std::string block;
     std::vector<std::string> kv;
     for (std::size_t i = 1; i < w.size(); ++i) {
       const auto dot = w[i].find('.'), eq = w[i].find('=');
       if (dot == std::string::npos || eq == std::string::npos || dot > eq)
-        return "error: set expects BLOCK.PARAM=VALUE, got '" + w[i] + "'";
+        return reply(c, "error: set expects BLOCK.PARAM=VALUE, got '" + w[i] + "'");
       const std::string b = w[i].substr(0, dot);
-      if (!block.empty() && b != block) return "error: one block per set request ('" + block + "' and '" + b + "')";
+      if (!block.empty() && b != block) return reply(c, "error: one block per set request ('" + block + "' and '" + b + "')");
       block = b;
       kv.push_back(w[i].substr(dot + 1));
     }
-    return do_swap(block, "", kv, "", "set");
+    start_swap(c, block, "", kv, "", "set");
+  } catch (const std::exception& e) {
+    reply(c, std::string("error: ") + e.what());
   }
-  return "error: unknown request '" + w[0] + "'; expected swap, set or status";
 }
 
-std::string ControlServer::do_swap(const std::string& block, const std::string& type, const std::vector<std::string>& kv,
-                                   const std::string& library, const char* kind) {
+void ControlServer::start_swap(Client& c, const std::string& block, const std::string& type,
+                               const std::vector<std::string>& kv, const std::string& library, const char* kind) {
   const std::int64_t requested = ticks.load();
   Diagnostics d;
   YNode params;
   params.type = YNode::Type::map;
   for (const auto& e : kv) {
     const auto eq = e.find('=');
-    if (eq == std::string::npos || eq == 0) return "error: expected KEY=VALUE, got '" + e + "'";
+    if (eq == std::string::npos || eq == 0) return reply(c, "error: expected KEY=VALUE, got '" + e + "'");
     YNode v = parse_yaml(e.substr(eq + 1), "<request>", d);
+    // an empty value would merge as "remove the key" and silently restore the default
+    if (d.empty() && v.is_null())
+      return reply(c, "error: '" + e + "' gives no value for '" + e.substr(0, eq) + "'; write KEY=VALUE (e.g. " +
+                          e.substr(0, eq) + "=2)");
     params.at_or_insert(e.substr(0, eq), {"<request>", 1, 1}) = v;
   }
-  if (!d.empty()) return "error: " + d.list().front().message;
+  if (!d.empty()) return reply(c, "error: " + d.list().front().message);
   std::unique_ptr<SwapPlan> plan = g_.prepare_swap(block, type, params, library, {"<request>", 1, 1}, d);
-  if (!plan) return "error: " + d.list().front().message;
-  if (!to_rt_.try_push(plan.get())) return "error: another swap is pending";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-  while (plan->committed_tick.load(std::memory_order_acquire) < 0 && !plan->refused.load(std::memory_order_acquire)) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      // the stepping thread is gone or stuck: take the plan back if it is still queued
-      SwapPlan* back = nullptr;
-      if (to_rt_.try_pop(back)) return "error: the graph is not running (no tick within 2 s)";
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      continue;
-    }
-    std::this_thread::sleep_for(std::chrono::microseconds(50));
-  }
-  if (plan->refused.load()) {
+  if (!plan) return reply(c, "error: " + d.list().front().message);
+  if (!to_rt_.try_push(plan.get())) {
     g_.retire(std::move(plan));
-    return "error: refused: a block reports a safety trip (the running block stays); reset the trip first";
+    return reply(c, "error: another swap is pending");
   }
-  const std::int64_t at = plan->committed_tick.load();
-  const std::string detail = "from " + plan->from + " to " + plan->to;
-  std::ostringstream os;
-  os << "ok: " << kind << " " << block << " " << detail << " at tick " << at << " (requested at tick " << requested
-     << ", active " << (at - requested) << " ticks later)";
-  std::string what = std::string(kind) == "set" ? "set" : "swap";
-  std::string params_text;
-  for (const auto& e : kv) params_text += " " + e;
-  g_.retire(std::move(plan));
-  {
-    std::lock_guard<std::mutex> lock(events_mutex_);
-    events_.push_back({at, what, block, detail + params_text});
+  auto f = std::make_unique<InFlight>();
+  f->plan = std::move(plan);
+  f->client = &c;
+  f->requested = requested;
+  f->kind = kind;
+  f->block = block;
+  for (const auto& e : kv) f->params_text += " " + e;
+  // a paced run commits at its next tick boundary: allow two ticks beyond two seconds
+  f->deadline = Clock::now() + std::chrono::milliseconds(2000) + std::chrono::nanoseconds(2 * g_.tick_ns());
+  in_flight_ = std::move(f);
+}
+
+// The in-flight swap, once the stepping thread committed or refused it, or given up on
+// after its deadline (or when the run ends) if the stepping thread has not taken it.
+void ControlServer::poll_swap(bool stopping) {
+  while (in_flight_) {
+    InFlight& f = *in_flight_;
+    SwapPlan& p = *f.plan;
+    std::string text;
+    if (p.committed_tick.load(std::memory_order_acquire) >= 0) {
+      const std::int64_t at = p.committed_tick.load();
+      const std::string detail = "from " + p.from + " to " + p.to;
+      std::ostringstream os;
+      os << "ok: " << f.kind << " " << f.block << " " << detail << " at tick " << at << " (requested at tick "
+         << f.requested << ", active " << (at - f.requested) << " ticks later)";
+      text = os.str();
+      {
+        std::lock_guard<std::mutex> lock(events_mutex_);
+        events_.push_back({at, f.kind == "set" ? "set" : "swap", f.block, detail + f.params_text});
+      }
+      g_.retire(std::move(f.plan));
+    } else if (p.refused.load(std::memory_order_acquire)) {
+      text = "error: refused: a block reports a safety trip (the running block stays); reset the trip first";
+      g_.retire(std::move(f.plan));
+    } else if (stopping || Clock::now() > f.deadline) {
+      int expected = 0;
+      if (!p.claim.compare_exchange_strong(expected, 2, std::memory_order_acq_rel)) {
+        if (!stopping) return;  // the stepping thread has it: its result comes next
+        continue;
+      }
+      text = stopping ? "error: the run ended before the swap was made"
+                      : "error: the graph is not running (no tick boundary within 2 s); nothing was changed";
+      abandoned_.push_back(std::move(f.plan));  // it may still sit in the queue
+    } else {
+      return;
+    }
+    Client* c = f.client;
+    in_flight_.reset();
+    if (c != nullptr) reply(*c, text);
   }
-  return os.str();
 }
 
 void ControlServer::commit(SwapPlan& p) noexcept { g_.commit_swap(p); }
@@ -216,35 +364,6 @@ std::string ControlServer::status() const {
   std::string s = os.str();
   if (!s.empty() && s.back() == '\n') s.pop_back();
   return s;
-}
-
-std::string control_request(const std::string& socket_path, const std::string& line, int timeout_ms) {
-  sockaddr_un a{};
-  try {
-    a = address(socket_path);
-  } catch (const std::exception& e) {
-    return std::string("error: ") + e.what();
-  }
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (fd < 0 || ::connect(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) != 0) {
-    const std::string why = std::strerror(errno);
-    if (fd >= 0) ::close(fd);
-    return "error: cannot connect to '" + socket_path + "': " + why + " (is a run with --socket going?)";
-  }
-  const std::string msg = line + "\n";
-  [[maybe_unused]] auto w = ::write(fd, msg.data(), msg.size());
-  std::string answer;
-  char buf[4096];
-  pollfd p{fd, POLLIN, 0};
-  while (::poll(&p, 1, timeout_ms) > 0) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n <= 0) break;
-    answer.append(buf, static_cast<std::size_t>(n));
-  }
-  ::close(fd);
-  if (answer.empty()) return "error: no answer from '" + socket_path + "'";
-  while (!answer.empty() && answer.back() == '\n') answer.pop_back();
-  return answer;
 }
 
 }  // namespace pneuma

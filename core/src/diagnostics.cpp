@@ -12,6 +12,7 @@ std::string Diagnostic::str() const {
 
 void Diagnostics::print(std::ostream& os) const {
   for (const auto& d : list_) os << d.str() << '\n';
+  if (count_ > list_.size()) os << "(" << count_ - list_.size() << " more errors not shown)\n";
 }
 
 std::string Diagnostics::str() const {

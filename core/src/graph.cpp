@@ -122,9 +122,8 @@ const BlockInstance* Graph::block_of(const void* block) const {
 }
 
 const BlockInstance* Graph::find_block(const std::string& name) const {
-  for (const auto& b : blocks_)
-    if (b.name == name) return &b;
-  return nullptr;
+  const auto it = index_.find(name);
+  return it == index_.end() ? nullptr : &blocks_[it->second];
 }
 
 std::optional<std::vector<SignalRef>> Graph::signals(const std::string& name, std::string& why) const {

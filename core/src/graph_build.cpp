@@ -1,7 +1,9 @@
 // Graph::build: instantiate, configure, bind, wire and schedule.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <set>
+#include <unordered_map>
 
 #include "config_impl.hpp"
 #include "pneuma/core/graph.hpp"
@@ -74,6 +76,7 @@ class GraphBuilder {
     const auto& spec = g_.spec_;
     g_.tick_ns_ = spec.tick_ns;
     for (const auto& bs : spec.blocks) instantiate(bs, loader);
+    for (std::size_t b = 0; b < g_.blocks_.size(); ++b) g_.index_.emplace(g_.blocks_[b].name, b);
     if (!allocate()) return false;
     for (std::size_t b = 0; b < g_.blocks_.size(); ++b) wire(b, spec.blocks[b]);
     if (!d_.empty()) return false;
@@ -142,13 +145,15 @@ class GraphBuilder {
   }
 
   void unknown_type(const BlockSpec& bs, PluginLoader& loader, const std::string& cause) {
-    std::vector<std::string> known;
-    for (PluginLibrary* lib : loader.load_all())
-      for (const auto& t : lib->types()) known.push_back(lib->name() + "." + t.name);
-    std::sort(known.begin(), known.end());
+    if (known_types_.empty()) {  // once: a graph of many unknown types must not rescan the folders per block
+      std::vector<std::string> known;
+      for (PluginLibrary* lib : loader.load_all())
+        for (const auto& t : lib->types()) known.push_back(lib->name() + "." + t.name);
+      std::sort(known.begin(), known.end());
+      known_types_ = known.empty() ? "none found" : join(known);
+    }
     d_.error(bs.type_loc, "block '" + bs.name + "': unknown block type '" + bs.type + "'" +
-                              (cause.empty() ? "" : " (" + cause + ")") + "; known types: " +
-                              (known.empty() ? "none found" : join(known)));
+                              (cause.empty() ? "" : " (" + cause + ")") + "; known types: " + known_types_);
   }
 
   // Sizes the arenas: every output, then a spare pool for the outputs of blocks swapped
@@ -221,6 +226,10 @@ class GraphBuilder {
       if (in.type.kind == Kind::real) {
         std::string why;
         auto x = ok ? convert_to(s, in.unit, why) : std::nullopt;
+        if (x && !std::isfinite(*x)) {  // it would fault at t = 0
+          d_.error(elems[i]->loc, who + " (" + to_string(in.type) + "): '" + s + "' is not a finite number");
+          return false;
+        }
         ok = x.has_value();
         if (ok) g_.reals_[slot + i] = *x;
       } else if (in.type.kind == Kind::integer) {
@@ -265,7 +274,8 @@ class GraphBuilder {
         continue;
       }
       in.source = v->scalar;
-      auto src = std::find_if(g_.blocks_.begin(), g_.blocks_.end(), [&](const auto& x) { return x.name == ref->block; });
+      const auto found = g_.index_.find(ref->block);
+      const auto src = found == g_.index_.end() ? g_.blocks_.end() : g_.blocks_.begin() + static_cast<std::ptrdiff_t>(found->second);
       if (src == g_.blocks_.end()) {
         d_.error(v->loc, who + ": no block named '" + ref->block + "'");
         continue;
@@ -315,6 +325,7 @@ class GraphBuilder {
   Graph& g_;
   Diagnostics& d_;
   std::size_t next_const_[3] = {0, 0, 0};
+  std::string known_types_;
 };
 
 std::unique_ptr<Graph> Graph::build(GraphSpec spec, Diagnostics& diags) {

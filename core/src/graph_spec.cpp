@@ -32,13 +32,14 @@ void check_keys(const YNode& map, const std::vector<std::string>& allowed, const
 }
 
 YNode load_with_includes(const std::string& path, Diagnostics& diags, const Location& from,
-                         std::vector<std::string>& stack) {
+                         std::vector<std::string>& stack, std::vector<std::string>& sources) {
   std::error_code ec;
   std::string canon = fs::weakly_canonical(path, ec).string();
   if (std::find(stack.begin(), stack.end(), canon) != stack.end()) {
     diags.error(from, "include cycle: '" + path + "' includes itself");
     return {};
   }
+  sources.push_back(path);
   YNode root = load_yaml_file(path, diags, from);
   if (!root.is_map()) return root;
   const YNode* inc = root.find("include");
@@ -61,7 +62,7 @@ YNode load_with_includes(const std::string& path, Diagnostics& diags, const Loca
     }
     fs::path p = fs::path(f->scalar);
     if (p.is_relative()) p = dir / p;
-    YNode sub = load_with_includes(p.string(), diags, f->loc, stack);
+    YNode sub = load_with_includes(p.string(), diags, f->loc, stack, sources);
     if (sub.is_map()) merge_into(base, sub);
     else if (!sub.is_null()) diags.error(f->loc, "included file '" + f->scalar + "' is not a map of graph keys");
   }
@@ -88,6 +89,11 @@ void apply_set(YNode& root, const std::string& set, Diagnostics& diags) {
   }
   if (std::any_of(path.begin(), path.end(), [](const std::string& p) { return p.empty(); })) {
     diags.error(cli, "--set '" + set + "': empty component in '" + key + "'");
+    return;
+  }
+  if (path.front() == "include") {
+    diags.error(cli, "--set '" + set + "': includes cannot be set from the command line (they are read before "
+                     "--set applies); add the include to the graph file");
     return;
   }
   if (!root.is_map()) return;
@@ -175,7 +181,12 @@ void read_log(const YNode& n, GraphSpec& g, Diagnostics& diags) {
   }
   if (const YNode* p = n.find("period")) {
     g.log.period_loc = p->loc;
-    if (auto ns = duration_value(*p, "log period", diags)) g.log.period_ns = *ns;
+    if (auto ns = duration_value(*p, "log period", diags)) {
+      if (*ns <= 0 || *ns % g.tick_ns != 0)
+        diags.error(p->loc, "log period " + format_duration(*ns) + " is not a positive whole multiple of the tick (" +
+                                format_duration(g.tick_ns) + ")");
+      else g.log.period_ns = *ns;
+    }
   }
   if (const YNode* f = n.find("file")) {
     if (f->is_scalar()) {
@@ -262,16 +273,6 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
   check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include", "on_nan", "realtime", "swaps",
               "control_socket"},
              "the graph", diags);
-  if (const YNode* n = root.find("on_nan")) {
-    if (n->is_scalar() && (n->scalar == "fault" || n->scalar == "ignore")) g.nan_is_fault = n->scalar == "fault";
-    else diags.error(n->loc, "'on_nan' expects fault or ignore");
-  }
-  if (const YNode* r = root.find("realtime")) read_realtime(*r, g, diags);
-  if (const YNode* sw = root.find("swaps")) read_swaps(*sw, g, diags);
-  if (const YNode* cs = root.find("control_socket")) {
-    if (cs->is_scalar() && !cs->scalar.empty()) g.control_socket = cs->scalar;
-    else diags.error(cs->loc, "'control_socket' expects a path");
-  }
   if (const YNode* t = root.find("tick")) {
     g.tick_loc = t->loc;
     if (auto ns = duration_value(*t, "tick", diags)) {
@@ -285,8 +286,21 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
     g.duration_loc = d->loc;
     if (auto ns = duration_value(*d, "duration", diags)) {
       if (*ns < 0) diags.error(d->loc, "'duration' must not be negative");
+      else if (*ns % g.tick_ns != 0)
+        diags.error(d->loc, "'duration' " + format_duration(*ns) + " is not a whole multiple of the tick (" +
+                                format_duration(g.tick_ns) + ")");
       else g.duration_ns = *ns;
     }
+  }
+  if (const YNode* n = root.find("on_nan")) {
+    if (n->is_scalar() && (n->scalar == "fault" || n->scalar == "ignore")) g.nan_is_fault = n->scalar == "fault";
+    else diags.error(n->loc, "'on_nan' expects fault or ignore");
+  }
+  if (const YNode* r = root.find("realtime")) read_realtime(*r, g, diags);
+  if (const YNode* sw = root.find("swaps")) read_swaps(*sw, g, diags);
+  if (const YNode* cs = root.find("control_socket")) {
+    if (cs->is_scalar() && !cs->scalar.empty()) g.control_socket = cs->scalar;
+    else diags.error(cs->loc, "'control_socket' expects a path");
   }
   if (const YNode* s = root.find("seed")) {
     std::uint64_t v = 0;
@@ -325,7 +339,7 @@ GraphSpec read_graph_file(const std::string& path, const LoadOptions& opts, Diag
   g.file = path;
   g.dir = fs::path(path).parent_path().string();
   std::vector<std::string> stack;
-  YNode root = load_with_includes(path, diags, Location{path, 0, 0}, stack);
+  YNode root = load_with_includes(path, diags, Location{path, 0, 0}, stack, g.sources);
   if (root.is_null() && !diags.empty()) return g;
   return interpret(std::move(root), std::move(g), opts, diags);
 }

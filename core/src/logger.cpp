@@ -1,38 +1,46 @@
 #include "pneuma/core/logger.hpp"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
 
+#include "pneuma/core/files.hpp"
 #include "pneuma/core/units.hpp"
 
 namespace pneuma {
 
 CsvSink::CsvSink(const std::string& path) : path_(path) {
-  f_ = std::fopen(path.c_str(), "wb");
-  if (f_ == nullptr) throw std::runtime_error("cannot open log file '" + path + "' for writing: " + std::strerror(errno));
-  std::setvbuf(f_, nullptr, _IOFBF, 1 << 16);
+  fd_ = open_output(path, "log file");
+  buf_.resize(kBuffer + kRowRoom);
 }
 
 CsvSink::~CsvSink() {
-  if (f_) std::fclose(f_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void CsvSink::header(const std::vector<std::string>& names) {
   std::string h = "t";
   for (const auto& n : names) h += "," + n;
   h += '\n';
-  std::fwrite(h.data(), 1, h.size(), f_);
+  flush();
+  write_all(fd_, h, path_, "log file");
+  committed_ += h.size();
 }
 
 void CsvSink::row(std::int64_t t_ns, std::span<const std::uint64_t> values, std::span<const Kind> kinds) {
-  line_.resize(32 + values.size() * 32);
-  char* p = line_.data();
+  const std::size_t need = 32 + values.size() * 32;  // a double or an int64 takes at most 24 characters
+  if (used_ + need > buf_.size()) {
+    flush();
+    if (need > buf_.size()) buf_.resize(need);
+  }
+  char* p = buf_.data() + used_;
   const std::string t = format_seconds(t_ns);
   std::memcpy(p, t.data(), t.size());
   p += t.size();
-  char* end = line_.data() + line_.size();
+  char* end = buf_.data() + buf_.size();
   for (std::size_t i = 0; i < values.size(); ++i) {
     *p++ = ',';
     switch (kinds[i]) {
@@ -42,11 +50,24 @@ void CsvSink::row(std::int64_t t_ns, std::span<const std::uint64_t> values, std:
     }
   }
   *p++ = '\n';
-  std::fwrite(line_.data(), 1, static_cast<std::size_t>(p - line_.data()), f_);
+  used_ = static_cast<std::size_t>(p - buf_.data());
+  if (used_ >= kBuffer) flush();
 }
 
+// Whole rows only: the buffer always ends at a row's newline, and a write the kernel
+// refuses half way (a full disk, a size limit) is cut back to the last whole buffer, so
+// that the file never ends in a partial row.
 void CsvSink::flush() {
-  if (std::fflush(f_) != 0) throw std::runtime_error("cannot write log file '" + path_ + "'");
+  if (used_ == 0) return;
+  const std::size_t n = used_;
+  used_ = 0;
+  try {
+    write_all(fd_, {buf_.data(), n}, path_, "log file");
+  } catch (...) {
+    if (::ftruncate(fd_, static_cast<off_t>(committed_)) == 0) ::lseek(fd_, static_cast<off_t>(committed_), SEEK_SET);
+    throw;
+  }
+  committed_ += n;
 }
 
 void MemorySink::header(const std::vector<std::string>& n) {
@@ -94,26 +115,71 @@ void Logger::start() {
 }
 
 void Logger::writer() {
+  std::uint64_t pending = 0;         // rows handed to the sink since its last flush
+  std::int64_t first_pending = -1;  // tick of the first of them
+  bool failed = false;
+  auto flush = [&] {
+    if (failed || pending == 0) return;
+    try {
+      sink_.flush();
+      written_.fetch_add(pending, std::memory_order_relaxed);
+    } catch (const std::exception& e) {
+      failed = true;
+      lost_.fetch_add(pending, std::memory_order_relaxed);
+      fail(first_pending, e.what());
+    }
+    pending = 0;
+  };
   for (;;) {
     const bool last = !running_.load(std::memory_order_acquire);
     std::size_t t = tail_.load(std::memory_order_relaxed);
     const std::size_t h = head_.load(std::memory_order_acquire);
     for (; t != h; ++t) {
       const std::uint64_t* r = &ring_[(t & (capacity_ - 1)) * width_];
-      sink_.row(static_cast<std::int64_t>(r[0]) * tick_ns_, {r + 1, cols_.size()}, kinds_);
+      const auto tick = static_cast<std::int64_t>(r[0]);
+      if (failed) {
+        lost_.fetch_add(1, std::memory_order_relaxed);  // the ring is still emptied: the run goes on
+      } else {
+        try {
+          if (pending == 0) first_pending = tick;
+          sink_.row(tick * tick_ns_, {r + 1, cols_.size()}, kinds_);
+          ++pending;
+        } catch (const std::exception& e) {
+          failed = true;
+          lost_.fetch_add(pending + 1, std::memory_order_relaxed);
+          pending = 0;
+          fail(first_pending, e.what());
+        }
+      }
       tail_.store(t + 1, std::memory_order_release);
-      written_.fetch_add(1, std::memory_order_relaxed);
     }
+    flush();  // caught up: hand the rows to the kernel
     if (last) break;
     std::this_thread::sleep_for(std::chrono::microseconds(300));
   }
+}
+
+void Logger::fail(std::int64_t tick, const std::string& why) noexcept {
+  try {
+    {
+      std::lock_guard<std::mutex> lock(error_mutex_);
+      error_ = why;
+    }
+    error_tick_.store(tick);
+    if (on_error) on_error(why);
+  } catch (...) {
+  }
+}
+
+std::string Logger::error() const {
+  std::lock_guard<std::mutex> lock(error_mutex_);
+  return error_;
 }
 
 void Logger::stop() {
   if (!thread_.joinable()) return;
   running_.store(false, std::memory_order_release);
   thread_.join();
-  sink_.flush();
 }
 
 }  // namespace pneuma

@@ -1,20 +1,31 @@
 #include "pneuma/core/plugin_loader.hpp"
 
-#include <boost/dll/runtime_symbol_info.hpp>
-#include <boost/dll/shared_library.hpp>
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <boost/dll/runtime_symbol_info.hpp>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "elf_exports.hpp"
 
 namespace pneuma {
 
 namespace fs = std::filesystem;
 
 struct PluginLibrary::Impl {
-  boost::dll::shared_library lib;
+  void* handle = nullptr;
+  ~Impl() {
+    if (handle) ::dlclose(handle);
+  }
 };
 
 PluginLibrary::~PluginLibrary() {
@@ -27,20 +38,56 @@ const BlockType* PluginLibrary::find(const std::string& type) const {
   return nullptr;
 }
 
+namespace {
+
+// What loading trusts, checked on the open file before any of its code runs: a regular
+// file that only this user or root can have written, an ELF shared library of this
+// machine that exports pneuma's entry point (its symbols read from the file, not by
+// loading it: a library's constructors run the moment it is loaded).
+void check_before_loading(int fd, const std::string& path) {
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw std::runtime_error("cannot load plugin '" + path + "': " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) throw std::runtime_error("cannot load plugin '" + path + "': it is not a regular file");
+  if (st.st_mode & S_IWOTH)
+    throw std::runtime_error("refusing plugin '" + path + "': every user may write it (mode " +
+                             std::to_string((st.st_mode >> 6) & 7) + std::to_string((st.st_mode >> 3) & 7) +
+                             std::to_string(st.st_mode & 7) + "), so anyone could have put code in it; chmod o-w it");
+  if (st.st_uid != ::geteuid() && st.st_uid != 0)
+    throw std::runtime_error("refusing plugin '" + path + "': it belongs to uid " + std::to_string(st.st_uid) +
+                             ", neither this user (uid " + std::to_string(::geteuid()) + ") nor root");
+  if (auto why = detail::elf_exports_function(fd, static_cast<std::uint64_t>(st.st_size), "pneuma_plugin_entry"))
+    throw std::runtime_error("'" + path + "' is not a pneuma plugin: " + *why);
+}
+
+// By path, as the dynamic loader identifies a library by its name (a name such as
+// /proc/self/fd/N would be taken for an earlier library that had the same number).
+void* open_library(const std::string& path) {
+  void* h = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (h != nullptr) return h;
+  const char* e = ::dlerror();
+  throw std::runtime_error("cannot load plugin '" + path + "': " + (e ? e : "unknown dlopen error"));
+}
+
+}  // namespace
+
 std::unique_ptr<PluginLibrary> PluginLibrary::load(const std::string& path) {
   std::unique_ptr<PluginLibrary> p(new PluginLibrary());
   p->impl_ = std::make_unique<Impl>();
   p->path_ = path;
-  std::error_code ec;
-  p->impl_->lib.load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, ec);
-  if (ec) {
-    const char* err = nullptr;
-    (void)err;
-    throw std::runtime_error("cannot load plugin '" + path + "': " + ec.message());
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) throw std::runtime_error("cannot load plugin '" + path + "': " + std::strerror(errno));
+  try {
+    check_before_loading(fd, path);
+  } catch (...) {
+    ::close(fd);
+    throw;
   }
-  if (!p->impl_->lib.has("pneuma_plugin_entry"))
+  ::close(fd);
+  p->impl_->handle = open_library(path);
+  ::dlerror();
+  auto entry_fn = reinterpret_cast<const PluginEntry* (*)()>(::dlsym(p->impl_->handle, "pneuma_plugin_entry"));
+  if (entry_fn == nullptr)
     throw std::runtime_error("'" + path + "' is not a pneuma plugin: it exports no pneuma_plugin_entry");
-  auto entry_fn = p->impl_->lib.get<const PluginEntry*()>("pneuma_plugin_entry");
   const PluginEntry* e = entry_fn();
   if (e == nullptr) throw std::runtime_error("plugin '" + path + "' returned no entry record");
   if (e->abi_version != PNEUMA_ABI_VERSION) {

@@ -7,9 +7,10 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
+#include <unordered_map>
 
 #include "pneuma/core/control_server.hpp"
+#include "pneuma/core/files.hpp"
 #include "pneuma/core/swap.hpp"
 #include "pneuma/core/units.hpp"
 #include "runner_detail.hpp"
@@ -19,17 +20,33 @@ namespace pneuma {
 namespace {
 std::atomic<int> g_stop{0};
 extern "C" void on_stop_signal(int sig) { g_stop.store(sig); }
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
 }  // namespace
 
 void install_stop_handlers() {
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  for (int sig : kStopSignals) sigaction(sig, &sa, nullptr);
+  struct sigaction ign {};
+  ign.sa_handler = SIG_IGN;
+  sigemptyset(&ign.sa_mask);
+  sigaction(SIGPIPE, &ign, nullptr);  // a closed pipe or socket: EPIPE
+  sigaction(SIGXFSZ, &ign, nullptr);  // a file size limit: EFBIG
 }
 bool stop_requested() { return g_stop.load(std::memory_order_relaxed) != 0; }
+int stop_signal() { return g_stop.load(std::memory_order_relaxed); }
 void clear_stop_request() { g_stop.store(0); }
+
+std::string signal_name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    case SIGQUIT: return "SIGQUIT";
+    default: return "signal " + std::to_string(sig);
+  }
+}
 
 std::vector<SignalRef> log_columns(const Graph& g, Diagnostics& diags) {
   const auto& log = g.spec().log;
@@ -39,23 +56,37 @@ std::vector<SignalRef> log_columns(const Graph& g, Diagnostics& diags) {
     if (auto s = g.signals("all", why)) cols = *s;
     return cols;
   }
+  std::unordered_map<std::string, int> first_line;  // a column twice would make a table no reader accepts
   for (const auto& [name, loc] : log.signals) {
-    if (auto s = g.signals(name, why)) cols.insert(cols.end(), s->begin(), s->end());
-    else diags.error(loc, "log: " + why);
+    auto s = g.signals(name, why);
+    if (!s) {
+      diags.error(loc, "log: " + why);
+      continue;
+    }
+    for (const auto& c : *s) {
+      if (auto [it, fresh] = first_line.emplace(c.name, loc.line); !fresh)
+        diags.error(loc, "log: signal '" + c.name + "' is listed twice (first at line " + std::to_string(it->second) +
+                             "); each column appears once");
+      else cols.push_back(c);
+    }
   }
   return cols;
 }
 
-void write_events(const std::string& path, const Graph& g, const std::vector<Event>& events) {
-  std::ofstream out(path, std::ios::binary);
-  out << "t,tick,event,block,detail\n";
+std::string events_csv(const Graph& g, const std::vector<Event>& events) {
+  std::string out = "t,tick,event,block,detail\n";
   for (const auto& e : events) {
     std::string d = e.detail;
     for (auto& c : d)
       if (c == '"') c = '\'';
-    out << format_seconds(e.tick * g.tick_ns()) << ',' << e.tick << ',' << e.kind << ',' << e.block << ",\"" << d
-        << "\"\n";
+    out += format_seconds(e.tick * g.tick_ns()) + ',' + std::to_string(e.tick) + ',' + e.kind + ',' + e.block + ",\"" +
+           d + "\"\n";
   }
+  return out;
+}
+
+void write_events(const std::string& path, const Graph& g, const std::vector<Event>& events) {
+  write_text_file(path, events_csv(g, events), "events file");
 }
 
 namespace detail {
@@ -104,10 +135,14 @@ bool TickRunner::run_one(std::int64_t n, std::int64_t* block_ns) {
     return false;
   }
   if (stop_requested()) {
+    const int sig = stop_signal();
     r_.interrupted = true;
-    r_.reason = "stopped by signal at t = " + format_seconds(n * g_.tick_ns()) + " s";
+    r_.reason = "stopped by " + signal_name(sig) + " at t = " + format_seconds(n * g_.tick_ns()) + " s";
     r_.events.push_back({n, "stop", "", r_.reason});
-    g_.enter_safe_state("stopped by signal");
+    g_.enter_safe_state(sig == SIGHUP    ? "stopped by SIGHUP"
+                        : sig == SIGQUIT ? "stopped by SIGQUIT"
+                        : sig == SIGINT  ? "stopped by SIGINT"
+                                         : "stopped by SIGTERM");
     return false;
   }
   return true;
@@ -130,6 +165,7 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
     logger = std::make_unique<Logger>(o.columns, g.tick_ns(), o.log_period_ticks, *o.sink,
                                       o.pacing == Pacing::none ? FullPolicy::wait : FullPolicy::drop,
                                       o.pacing == Pacing::none ? 8192 : 1 << 16);
+    logger->on_error = o.on_log_error;
     logger->start();
   }
   const auto t0 = clock::now();
@@ -175,12 +211,17 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
                             (refused ? plan->to.empty() ? "?" : g.blocks()[plan->block_index].type : plan->from) +
                             " to " + plan->to});
   }
-  std::stable_sort(r.events.begin(), r.events.end(), [](const Event& a, const Event& b) { return a.tick < b.tick; });
   if (logger) {
     logger->stop();
     r.rows = logger->written();
     r.dropped = logger->dropped();
+    r.log_error = logger->error();
+    r.log_lost = logger->lost();
+    if (!r.log_error.empty())
+      r.events.push_back({std::max<std::int64_t>(0, logger->error_tick()), "log-error", "",
+                          r.log_error + "; " + std::to_string(r.log_lost) + " rows from this tick on are lost"});
   }
+  std::stable_sort(r.events.begin(), r.events.end(), [](const Event& a, const Event& b) { return a.tick < b.tick; });
   r.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   return r;
 }

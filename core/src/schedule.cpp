@@ -1,5 +1,6 @@
 #include "schedule.hpp"
 
+#include <algorithm>
 #include <queue>
 
 namespace pneuma::detail {
@@ -22,30 +23,45 @@ struct LoopFinder {
   std::vector<std::pair<int, int>> stack;  // (block, output)
   std::vector<std::pair<int, int>> cycle;
 
-  // Outputs of other blocks that `b.out` depends on within the tick.
-  bool visit(int b, int out) {
-    mark[b][out] = 1;
-    stack.emplace_back(b, out);
-    const auto& inst = blocks[b];
-    const auto& o = inst.outputs[out];
-    std::vector<std::size_t> deps = o.depends;
-    if (!inst.uses_update) {
-      deps.clear();
-      for (std::size_t i = 0; i < inst.inputs.size(); ++i) deps.push_back(i);
-    }
-    for (std::size_t i : deps) {
-      const auto& in = inst.inputs[i];
+  // Outputs of other blocks that `b.out` depends on within the tick, depth first with an
+  // explicit stack: a chain of 100 000 blocks must not exhaust the thread's stack.
+  bool visit(int b0, int out0) {
+    struct Item {
+      int b, out;
+      std::vector<std::size_t> deps;
+      std::size_t next = 0;
+    };
+    std::vector<Item> work;
+    auto enter = [&](int b, int out) {
+      mark[b][out] = 1;
+      stack.emplace_back(b, out);
+      const auto& inst = blocks[b];
+      Item it{b, out, inst.outputs[out].depends, 0};
+      if (!inst.uses_update) {
+        it.deps.clear();
+        for (std::size_t i = 0; i < inst.inputs.size(); ++i) it.deps.push_back(i);
+      }
+      work.push_back(std::move(it));
+    };
+    enter(b0, out0);
+    while (!work.empty()) {
+      Item& top = work.back();
+      if (top.next == top.deps.size()) {
+        mark[top.b][top.out] = 2;
+        stack.pop_back();
+        work.pop_back();
+        continue;
+      }
+      const auto& in = blocks[top.b].inputs[top.deps[top.next++]];
       if (in.src_block < 0) continue;
-      int sb = in.src_block, sp = in.src_port;
+      const int sb = in.src_block, sp = in.src_port;
       if (mark[sb][sp] == 1) {
         auto it = std::find(stack.begin(), stack.end(), std::make_pair(sb, sp));
         cycle.assign(it, stack.end());
         return true;
       }
-      if (mark[sb][sp] == 0 && visit(sb, sp)) return true;
+      if (mark[sb][sp] == 0) enter(sb, sp);
     }
-    stack.pop_back();
-    mark[b][out] = 2;
     return false;
   }
 };

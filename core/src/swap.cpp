@@ -1,10 +1,17 @@
 #include "pneuma/core/swap.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
+
+#include "pneuma/core/files.hpp"
 
 #include "build_detail.hpp"
 #include "schedule.hpp"
@@ -21,24 +28,64 @@ std::string describe(const BlockInstance& b) {
   return b.type + (b.library ? " (" + b.library->name() + " " + b.library->version() + ")" : "");
 }
 
+constexpr std::uint64_t kMaxLibraryBytes = 1ull << 30;
+
 // A rebuilt library is loaded from a copy under a name of its own: the dynamic loader
-// identifies libraries by path, and a loaded file must never be overwritten.
+// identifies libraries by path and inode, and a loaded file must never be overwritten.
+// The copy goes into a private folder (mkdtemp: a fresh name, mode 0700, so no other
+// user can have planted a file or a link in it), is created with O_CREAT | O_EXCL |
+// O_NOFOLLOW (anything already there is refused, never followed) and is removed, with
+// its folder, as soon as it is mapped.
 std::unique_ptr<PluginLibrary> load_copy(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw std::runtime_error("library file '" + path + "' does not exist");
-  const fs::path copy = fs::temp_directory_path() / ("pneuma-" + std::to_string(::getpid()) + "-" +
-                                                     std::to_string(g_copy_counter++) + "-" +
-                                                     fs::path(path).filename().string());
-  fs::copy_file(path, copy, fs::copy_options::overwrite_existing, ec);
-  if (ec) throw std::runtime_error("cannot copy '" + path + "' to '" + copy.string() + "': " + ec.message());
+  const int src = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (src < 0) throw std::runtime_error("cannot read library file '" + path + "': " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(src, &st) != 0 || !S_ISREG(st.st_mode) || static_cast<std::uint64_t>(st.st_size) > kMaxLibraryBytes) {
+    ::close(src);
+    throw std::runtime_error("library file '" + path + "' is " +
+                             (S_ISREG(st.st_mode) ? std::string("larger than 1 GiB") : std::string(file_kind(st.st_mode))) +
+                             ", not a shared library");
+  }
+  const char* tmp = std::getenv("TMPDIR");
+  std::string dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/pneuma-swap-XXXXXX";
+  if (::mkdtemp(dir.data()) == nullptr) {
+    const int e = errno;
+    ::close(src);
+    throw std::runtime_error("cannot make a private folder for the copy of '" + path + "': " + std::strerror(e));
+  }
+  std::string name = fs::path(path).filename().string();
+  if (name.empty() || name == "." || name == "..") name = "library.so";
+  const std::string copy = dir + "/" + name;
+  auto cleanup = [&] {
+    ::unlink(copy.c_str());
+    ::rmdir(dir.c_str());
+  };
   std::unique_ptr<PluginLibrary> lib;
   try {
-    lib = PluginLibrary::load(copy.string());
+    const int dst = ::open(copy.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
+    if (dst < 0) throw std::runtime_error("cannot create '" + copy + "': " + std::strerror(errno));
+    try {
+      char buf[1 << 16];
+      for (;;) {
+        const ssize_t n = ::read(src, buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw std::runtime_error("cannot read library file '" + path + "': " + std::strerror(errno));
+        if (n == 0) break;
+        write_all(dst, {buf, static_cast<std::size_t>(n)}, copy, "the copy of the library");
+      }
+    } catch (...) {
+      ::close(dst);
+      throw;
+    }
+    if (::close(dst) != 0) throw std::runtime_error("cannot write '" + copy + "': " + std::strerror(errno));
+    lib = PluginLibrary::load(copy);
   } catch (...) {
-    fs::remove(copy, ec);
+    ::close(src);
+    cleanup();
     throw;
   }
-  fs::remove(copy, ec);  // the mapping stays; nothing is left behind in /tmp
+  ::close(src);
+  cleanup();  // the mapping stays; nothing is left behind
   return lib;
 }
 

@@ -133,6 +133,30 @@ std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string
     why = "expected a duration such as 1ms, 0.5s or 250us";
     return std::nullopt;
   }
+  // an exponent, as real parameters accept it: "1e-3s", "2.5E2ms" (exact: it moves the point)
+  if (i + 1 < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    std::size_t j = i + 1;
+    bool eneg = false;
+    if (j < text.size() && (text[j] == '-' || text[j] == '+')) eneg = text[j++] == '-';
+    int e = 0;
+    const std::size_t first = j;
+    while (j < text.size() && text[j] >= '0' && text[j] <= '9' && e < 1000) e = e * 10 + (text[j++] - '0');
+    if (j > first) {
+      if (e > 40) {
+        why = eneg ? "'" + std::string(text) + "' is not a whole number of nanoseconds" : "duration too large";
+        return std::nullopt;
+      }
+      frac_digits += eneg ? e : -e;
+      for (; frac_digits < 0; ++frac_digits) {
+        if (mant > (static_cast<i128>(1) << 100)) {
+          why = "duration too large";
+          return std::nullopt;
+        }
+        mant *= 10;
+      }
+      i = j;
+    }
+  }
   std::string_view unit = trim(text.substr(i));
   i128 ns_per_unit = 0;
   if (unit.empty() || unit == "s") ns_per_unit = 1000000000;
@@ -145,6 +169,13 @@ std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string
     return std::nullopt;
   }
   i128 num = mant * ns_per_unit;
+  if (frac_digits > 36) {
+    if (num != 0) {
+      why = "'" + std::string(text) + "' is not a whole number of nanoseconds";
+      return std::nullopt;
+    }
+    frac_digits = 0;
+  }
   i128 den = 1;
   for (int k = 0; k < frac_digits; ++k) den *= 10;
   if (num % den != 0) {

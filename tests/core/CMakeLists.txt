@@ -4,14 +4,25 @@ pneuma_add_plugin(badabi SOURCES plugins/test_blocks.cpp OUTPUT_DIR ${TEST_PLUGI
   DEFINITIONS PNEUMA_ABI_VERSION=999u TEST_LIB_NAME="badabi")
 add_library(pneuma_notaplugin MODULE plugins/not_a_plugin.cpp)
 set_target_properties(pneuma_notaplugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR})
+# named like a plugin, with a constructor that leaves a mark; in a folder of its own
+add_library(pneuma_crafted MODULE plugins/crafted_plugin.cpp)
+set_target_properties(pneuma_crafted PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR}/crafted)
 
 pneuma_add_test(test_core
   SOURCES test_units.cpp test_yaml.cpp test_bad_input.cpp test_schedule.cpp test_run.cpp test_plugins.cpp
           test_alloc.cpp test_spsc.cpp test_basic_blocks.cpp test_cli.cpp test_signals.cpp
+          test_limits.cpp test_outputs.cpp test_trust.cpp test_small_fixes.cpp
   LIBS pneuma_testing pneuma_alloc_counter
   LABELS core)
 target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
-add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin pneuma)
+add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin pneuma_crafted pneuma)
+
+# Wall-clock tests of the hardening (paced runs under hostile clients, signals, a log
+# that fails mid-run; load-time scaling): never beside other tests.
+pneuma_add_test(test_core_live SOURCES test_control_live.cpp test_live_outputs.cpp test_scaling.cpp
+  LIBS pneuma_testing LABELS rt SERIAL)
+target_compile_definitions(test_core_live PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
+add_dependencies(test_core_live pneuma_test pneuma)
 
 pneuma_add_test(test_realtime SOURCES test_realtime.cpp LIBS pneuma_testing LABELS rt SERIAL)
 target_compile_definitions(test_realtime PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
@@ -20,7 +31,8 @@ add_dependencies(test_realtime pneuma_test pneuma)
 # ThreadSanitizer on the SPSC queue and the logger ring (not beside ASan: they exclude
 # each other). The two core sources are compiled into the test with TSan themselves.
 if(NOT PNEUMA_SANITIZE)
-  add_executable(test_tsan test_tsan.cpp ${PROJECT_SOURCE_DIR}/core/src/logger.cpp ${PROJECT_SOURCE_DIR}/core/src/units.cpp)
+  add_executable(test_tsan test_tsan.cpp ${PROJECT_SOURCE_DIR}/core/src/logger.cpp ${PROJECT_SOURCE_DIR}/core/src/units.cpp
+                 ${PROJECT_SOURCE_DIR}/core/src/files.cpp)
   target_include_directories(test_tsan PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
   target_link_libraries(test_tsan PRIVATE GTest::gtest GTest::gtest_main Threads::Threads yaml-cpp Boost::headers)
   target_compile_options(test_tsan PRIVATE -fsanitize=thread -g -O1)

@@ -1,5 +1,6 @@
-// SIGINT and SIGTERM stop a run cleanly: exit code 1, the reason on stderr, and a log
-// that holds every tick that ran, each row complete.
+// SIGINT, SIGTERM, SIGHUP (a closed terminal or ssh session) and SIGQUIT stop a run
+// cleanly: exit code 1, the reason naming the signal on stderr and in the events file,
+// and a log that holds every tick that ran, each row complete.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -15,16 +16,20 @@
 #include <string>
 #include <thread>
 
+#include "graph_fixture.hpp"
+
 extern char** environ;
 
 namespace fs = std::filesystem;
 
 namespace {
 
-void stop_with(int sig) {
+void stop_with(int sig, const std::string& name) {
   const fs::path log = fs::temp_directory_path() / ("pneuma_sig_" + std::to_string(sig) + ".csv");
+  const fs::path events = fs::temp_directory_path() / ("pneuma_sig_" + std::to_string(sig) + ".events.csv");
+  fs::remove(events);
   const fs::path err = fs::temp_directory_path() / ("pneuma_sig_" + std::to_string(sig) + ".err");
-  const std::string exe = std::string(PNEUMA_BINARY_DIR) + "/bin/pneuma";
+  const std::string exe = pneuma::testing::pneuma_exe();
   const std::string graph = std::string(PNEUMA_SOURCE_DIR) + "/configs/examples/demo.yaml";
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
@@ -45,7 +50,7 @@ void stop_with(int sig) {
 
   std::ifstream e(err);
   std::string stderr_text((std::istreambuf_iterator<char>(e)), {});
-  EXPECT_NE(stderr_text.find("stopped by signal at t = "), std::string::npos) << stderr_text;
+  EXPECT_NE(stderr_text.find("stopped by " + name + " at t = "), std::string::npos) << stderr_text;
   const auto ticks_pos = stderr_text.find("ran ");
   ASSERT_NE(ticks_pos, std::string::npos) << stderr_text;
   const long long ticks = std::stoll(stderr_text.substr(ticks_pos + 4));
@@ -60,9 +65,15 @@ void stop_with(int sig) {
   }
   EXPECT_EQ(rows, ticks);  // every tick that ran is in the log
   EXPECT_EQ(std::count(last.begin(), last.end(), ','), 5);  // and the last row is whole
+
+  std::ifstream ev(events);
+  std::string etext((std::istreambuf_iterator<char>(ev)), {});
+  EXPECT_NE(etext.find(",stop,,\"stopped by " + name + " at t = "), std::string::npos) << etext;
 }
 
-TEST(Signals, SigintFlushesTheWholeLog) { stop_with(SIGINT); }
-TEST(Signals, SigtermFlushesTheWholeLog) { stop_with(SIGTERM); }
+TEST(Signals, SigintFlushesTheWholeLog) { stop_with(SIGINT, "SIGINT"); }
+TEST(Signals, SigtermFlushesTheWholeLog) { stop_with(SIGTERM, "SIGTERM"); }
+TEST(Signals, SighupIsAStopLikeSigterm) { stop_with(SIGHUP, "SIGHUP"); }
+TEST(Signals, SigquitIsAStopLikeSigterm) { stop_with(SIGQUIT, "SIGQUIT"); }
 
 }  // namespace

@@ -1,11 +1,21 @@
 #include "graph_fixture.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <thread>
+
+extern char** environ;
 
 namespace pneuma::testing {
 
@@ -66,8 +76,62 @@ Run run_file(const std::string& path, double seconds, LoadOptions o) {
   return run_graph(*g, seconds);
 }
 
+std::string pneuma_exe() {
+  const char* e = std::getenv("PNEUMA_TEST_EXE");
+  return e && *e ? std::string(e) : std::string(PNEUMA_BINARY_DIR) + "/bin/pneuma";
+}
+
+int spawn_pneuma(const std::vector<std::string>& args, const std::string& out_file) {
+  const std::string exe = pneuma_exe();
+  std::vector<std::string> all{exe};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  if (posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ) != 0) pid = -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
+int wait_pneuma(int pid, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int st = 0;
+  for (;;) {
+    const pid_t r = waitpid(pid, &st, WNOHANG);
+    if (r == pid) break;
+    if (r < 0) return -1000;
+    if (std::chrono::steady_clock::now() > end) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &st, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -WTERMSIG(st);
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string gain_chain_yaml(int n) {
+  std::string y = "tick: 1ms\nblocks:\n  src: {type: basic.constant, params: {value: [1.5]}}\n";
+  for (int i = 0; i < n; ++i)
+    y += "  g" + std::to_string(i) + ": {type: basic.gain, params: {k: 1.0000001}, inputs: {u: " +
+         (i ? "g" + std::to_string(i - 1) : std::string("src")) + ".y}}\n";
+  return y;
+}
+
 CliResult pneuma_cmd(const std::string& args) {
-  const std::string cmd = std::string(PNEUMA_BINARY_DIR) + "/bin/pneuma " + args + " 2>&1";
+  const std::string cmd = pneuma_exe() + " " + args + " 2>&1";
   CliResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;

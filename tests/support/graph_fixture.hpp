@@ -42,6 +42,22 @@ struct CliResult {
 };
 CliResult pneuma_cmd(const std::string& args);
 
+/// The pneuma executable the CLI tests run: $PNEUMA_TEST_EXE when set (to try the tests
+/// on another build, e.g. main's), else this build's bin/pneuma.
+std::string pneuma_exe();
+
+/// Starts `pneuma ARGS...` with stdout and stderr into `out_file`; returns its pid.
+int spawn_pneuma(const std::vector<std::string>& args, const std::string& out_file);
+/// Waits for `pid` at most `timeout_s` (then kills it with SIGKILL): its exit code, or
+/// −(the signal) when a signal ended it.
+int wait_pneuma(int pid, double timeout_s);
+
+/// The whole of a file ("" when it cannot be read).
+std::string file_text(const std::string& path);
+
+/// A graph of a basic.constant feeding a chain of n basic.gain blocks.
+std::string gain_chain_yaml(int n);
+
 /// The diagnostics of loading `text` ("line:col: message" strings; empty = valid).
 std::vector<Diagnostic> check_yaml(const std::string& text, LoadOptions o = {});
 std::vector<Diagnostic> check_file(const std::string& path, LoadOptions o = {});

@@ -10,17 +10,9 @@
 
 namespace {
 
-std::string chain_yaml(int n) {
-  std::string y = "tick: 1ms\nblocks:\n  src: {type: basic.constant, params: {value: [1.5]}}\n";
-  for (int i = 0; i < n; ++i)
-    y += "  g" + std::to_string(i) + ": {type: basic.gain, params: {k: 1.0000001}, inputs: {u: " +
-         (i ? "g" + std::to_string(i - 1) : std::string("src")) + ".y}}\n";
-  return y;
-}
-
 void BM_GraphChain(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  auto g = pneuma::testing::load_yaml(chain_yaml(n));
+  auto g = pneuma::testing::load_yaml(pneuma::testing::gain_chain_yaml(n));
   g->activate();
   for (auto _ : state) g->tick();
   state.counters["blocks"] = n;

@@ -1,4 +1,4 @@
-add_executable(pneuma main.cpp commands.cpp)
+add_executable(pneuma main.cpp commands.cpp cmd_run.cpp)
 target_link_libraries(pneuma PRIVATE pneuma_core Boost::program_options)
 # Commands that live in their own libraries: cmd_reproduce (tools/reproduce) and
 # cmd_identify (identification/), linked when they are part of the build.

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "cli_common.hpp"
 
 #include <unistd.h>
 
@@ -16,13 +17,6 @@
 namespace po = boost::program_options;
 
 namespace pneuma::cli {
-
-namespace {
-
-struct Parsed {
-  po::variables_map vm;
-  bool help = false;
-};
 
 // Parses `args`; returns nullopt after printing a usage error (exit 2).
 std::optional<Parsed> parse(const Args& args, po::options_description& opts, const char* positional,
@@ -45,7 +39,7 @@ std::optional<Parsed> parse(const Args& args, po::options_description& opts, con
   return p;
 }
 
-LoadOptions load_options(const po::variables_map& vm) {
+static LoadOptions load_options(const po::variables_map& vm) {
   LoadOptions lo;
   if (vm.count("set")) lo.sets = vm["set"].as<std::vector<std::string>>();
   if (vm.count("plugin-path")) lo.plugin_paths = vm["plugin-path"].as<std::vector<std::string>>();
@@ -67,122 +61,6 @@ std::unique_ptr<Graph> load(const po::variables_map& vm) {
     std::cerr << e.diagnostics().size() << " error" << (e.diagnostics().size() == 1 ? "" : "s") << "\n";
   }
   return nullptr;
-}
-
-}  // namespace
-
-int cmd_run(const Args& args) {
-  const char* usage = "usage: pneuma run GRAPH [--duration S] [--set K=V]... [--log FILE] [--realtime | --pace] [--stats FILE]";
-  po::options_description o("options");
-  add_graph_options(o);
-  o.add_options()("duration,d", po::value<std::string>(), "simulated time to run, e.g. 20s (overrides the graph)")(
-      "log,l", po::value<std::string>(), "CSV log file (overrides log.file)")(
-      "events", po::value<std::string>(), "events CSV (faults, stops); default: LOG with .events.csv")(
-      "realtime", "run against the wall clock on a real-time thread (SCHED_FIFO, mlockall, affinity when permitted)")(
-      "pace", "run the simulation paced to the wall clock (no real-time privileges asked)")(
-      "priority", po::value<int>(), "SCHED_FIFO priority with --realtime (1-99; default: the graph's, 80)")(
-      "cpu", po::value<int>(), "pin the real-time thread to this CPU")(
-      "stats", po::value<std::string>(), "write timing statistics (JSON) to this file")(
-      "socket", po::value<std::string>(), "control socket for live swap/set/status (overrides control_socket)")(
-      "quiet,q", "no progress bar or summary");
-  auto p = parse(args, o, "graph", usage);
-  if (!p) return 2;
-  if (p->help) return 0;
-  if (!p->vm.count("graph")) {
-    std::cerr << "pneuma run: missing GRAPH\n" << usage << "\n";
-    return 2;
-  }
-  auto g = load(p->vm);
-  if (!g) return 1;
-  std::optional<std::int64_t> dur = g->spec().duration_ns;
-  if (p->vm.count("duration")) {
-    std::string why;
-    dur = parse_duration_ns(p->vm["duration"].as<std::string>(), why);
-    if (!dur || *dur < 0) {
-      std::cerr << "pneuma run: --duration: " << (why.empty() ? "must not be negative" : why) << "\n";
-      return 2;
-    }
-  }
-  if (!dur) {
-    std::cerr << g->spec().file << ":" << g->spec().tick_loc.line
-              << ":1: error: no duration: add 'duration: 10s' to the graph or pass --duration\n";
-    return 1;
-  }
-  Diagnostics d;
-  RunOptions ro;
-  ro.ticks = *dur / g->tick_ns();
-  ro.columns = log_columns(*g, d);
-  if (!d.empty()) {
-    d.print(std::cerr);
-    return 1;
-  }
-  const auto& ls = g->spec().log;
-  ro.log_period_ticks = ls.period_ns ? ls.period_ns / g->tick_ns() : 1;
-  if (ls.period_ns && (ls.period_ns % g->tick_ns() != 0)) {
-    std::cerr << ls.period_loc.file << ":" << ls.period_loc.line << ":" << ls.period_loc.col
-              << ": error: log period is not a whole multiple of the tick\n";
-    return 1;
-  }
-  std::string file = p->vm.count("log") ? p->vm["log"].as<std::string>() : ls.file;
-  std::unique_ptr<CsvSink> sink;
-  if (!file.empty()) {
-    sink = std::make_unique<CsvSink>(file);
-    ro.sink = sink.get();
-  }
-  const bool quiet = p->vm.count("quiet") > 0;
-  if (p->vm.count("realtime") && p->vm.count("pace")) {
-    std::cerr << "pneuma run: --realtime and --pace exclude each other\n";
-    return 2;
-  }
-  if (p->vm.count("realtime")) ro.pacing = Pacing::realtime;
-  if (p->vm.count("pace")) ro.pacing = Pacing::pace;
-  if (p->vm.count("priority")) {
-    ro.priority = p->vm["priority"].as<int>();
-    if (ro.priority < 1 || ro.priority > 99) {
-      std::cerr << "pneuma run: --priority must be in [1, 99]\n";
-      return 2;
-    }
-  }
-  if (p->vm.count("cpu")) ro.cpu = p->vm["cpu"].as<int>();
-  ro.progress = !quiet && isatty(STDERR_FILENO) && ro.pacing == Pacing::none;
-  const std::string socket = p->vm.count("socket") ? p->vm["socket"].as<std::string>() : g->spec().control_socket;
-  std::unique_ptr<ControlServer> server;
-  if (!socket.empty()) {
-    server = std::make_unique<ControlServer>(*g, socket);
-    ro.control = server.get();
-    if (!quiet) std::cerr << "control socket: " << socket << "\n";
-  }
-  install_stop_handlers();
-  RunResult r = run_graph(*g, ro);
-  std::string events = p->vm.count("events") ? p->vm["events"].as<std::string>() : "";
-  if (events.empty() && !file.empty() && !r.events.empty())
-    events = (file.size() > 4 && file.ends_with(".csv") ? file.substr(0, file.size() - 4) : file) + ".events.csv";
-  if (!events.empty()) write_events(events, *g, r.events);
-  if (ro.pacing != Pacing::none) {
-    if (!quiet) std::cerr << r.timing.report();
-    if (p->vm.count("stats")) {
-      std::ofstream js(p->vm["stats"].as<std::string>());
-      js << r.timing.json() << "\n";
-    }
-  }
-  if (!quiet || r.faulted || r.interrupted) {
-    const double sim = static_cast<double>(r.ticks) * g->tick_s();
-    std::fprintf(stderr, "ran %lld ticks (%.3f s simulated) in %.3f s wall (%.0fx real time)", static_cast<long long>(r.ticks),
-                 sim, r.wall_s, r.wall_s > 0 ? sim / r.wall_s : 0.0);
-    if (sink) std::fprintf(stderr, "; log %s: %llu rows, %llu dropped", file.c_str(),
-                           static_cast<unsigned long long>(r.rows), static_cast<unsigned long long>(r.dropped));
-    std::fprintf(stderr, "\n");
-  }
-  if (r.faulted || r.interrupted) {
-    std::cerr << "pneuma run: " << r.reason << "; the graph went to its safe state"
-              << (events.empty() ? "" : " (events: " + events + ")") << "\n";
-    return 1;
-  }
-  if (r.dropped) {
-    std::cerr << "pneuma run: error: " << r.dropped << " log rows could not be written\n";
-    return 1;
-  }
-  return 0;
 }
 
 namespace {

@@ -21,18 +21,25 @@ struct Diagnostic {
   std::string str() const;  ///< "file:line:col: error: message"
 };
 
-/// Collects every error of a load so that a user sees them all at once.
+/// Collects every error of a load so that a user sees them all at once; past kKept
+/// errors only the count grows (a generated graph of 100 000 bad blocks must not print
+/// gigabytes).
 class Diagnostics {
  public:
-  void error(const Location& loc, std::string message) { list_.push_back({loc, std::move(message)}); }
-  bool empty() const { return list_.empty(); }
-  std::size_t size() const { return list_.size(); }
+  static constexpr std::size_t kKept = 1000;
+  void error(const Location& loc, std::string message) {
+    if (list_.size() < kKept) list_.push_back({loc, std::move(message)});
+    ++count_;
+  }
+  bool empty() const { return count_ == 0; }
+  std::size_t size() const { return count_; }  ///< every error, kept or not
   const std::vector<Diagnostic>& list() const { return list_; }
   void print(std::ostream& os) const;
   std::string str() const;
 
  private:
   std::vector<Diagnostic> list_;
+  std::size_t count_ = 0;
 };
 
 /// Thrown by the loader when a graph cannot be built; carries every diagnostic.

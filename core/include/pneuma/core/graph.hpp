@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "pneuma/block.hpp"
@@ -188,6 +189,7 @@ class Graph {
   std::unique_ptr<std::int64_t[]> ints_;
   std::unique_ptr<bool[]> bools_;
   std::vector<BlockInstance> blocks_;
+  std::unordered_map<std::string, std::size_t> index_;  // block name → blocks_ (names never change)
   std::vector<int> schedule_;
   std::vector<Exec> exec_;
   std::vector<std::size_t> update_idx_;

@@ -56,6 +56,7 @@ struct SwapSpec {
 struct GraphSpec {
   std::string file;  ///< path as given ("<string>" for text)
   std::string dir;   ///< folder that relative paths are resolved against
+  std::vector<std::string> sources;  ///< every file read: the graph, then its includes
   std::int64_t tick_ns = 1000000;
   Location tick_loc;
   std::optional<std::int64_t> duration_ns;

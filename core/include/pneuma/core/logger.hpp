@@ -1,14 +1,19 @@
 // Logging without touching the real-time path: sample() copies the logged signals of a
 // tick into a preallocated ring; a writer thread formats and writes them. In simulation
 // the stepping thread waits when the ring is full (a deterministic, complete log); in
-// real time it drops the row and counts it, and the count is reported.
+// real time it drops the row and counts it, and the count is reported. The writer hands
+// whole rows to the kernel whenever it has caught up with the ring (within about 0.3 ms
+// in a paced run), so that a killed run loses only the rows still in the ring. A write
+// error is reported once, when it happens (on_error, with the errno text), and the
+// writer keeps emptying the ring so that the run goes on.
 #pragma once
 
 #include <atomic>
 #include <bit>
 #include <cstdint>
-#include <cstdio>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <span>
 #include <string>
 #include <thread>
@@ -28,19 +33,25 @@ class LogSink {
 };
 
 /// CSV: header `t,blk.port,...`; t in seconds exact to the nanosecond; doubles in the
-/// shortest form that reads back to the same bits.
+/// shortest form that reads back to the same bits. Rows are buffered (64 KiB) and
+/// written whole; header(), row() and flush() throw std::runtime_error naming the file
+/// and the errno text when the kernel refuses the bytes (ENOSPC, EIO, EPIPE).
 class CsvSink final : public LogSink {
  public:
-  explicit CsvSink(const std::string& path);  ///< throws std::runtime_error if it cannot open
+  /// Opens with files.hpp's open_output (no writing through links); throws naming the path.
+  explicit CsvSink(const std::string& path);
   ~CsvSink() override;
   void header(const std::vector<std::string>& names) override;
   void row(std::int64_t t_ns, std::span<const std::uint64_t> values, std::span<const Kind> kinds) override;
   void flush() override;
 
  private:
-  std::FILE* f_ = nullptr;
+  static constexpr std::size_t kBuffer = 1 << 16, kRowRoom = 4096;
+  int fd_ = -1;
   std::string path_;
-  std::vector<char> line_;
+  std::vector<char> buf_;
+  std::size_t used_ = 0;
+  std::uint64_t committed_ = 0;  // bytes of whole rows the kernel took
 };
 
 /// Keeps every column in memory (tests, reproduction).
@@ -87,13 +98,22 @@ class Logger {
     }
     head_.store(h + 1, std::memory_order_release);
   }
-  /// Writes everything queued, stops the writer and flushes the sink.
+  /// Writes everything queued, stops the writer and flushes the sink. Never throws: a
+  /// failure is in error().
   void stop();
   std::uint64_t dropped() const { return dropped_.load(); }
   std::uint64_t written() const { return written_.load(); }
+  /// Called once, on the writer thread, when the sink fails (set before start()).
+  std::function<void(const std::string&)> on_error;
+  /// The first write error ("" when none), the tick of the first row it lost and the
+  /// rows lost after it.
+  std::string error() const;
+  std::int64_t error_tick() const { return error_tick_.load(); }
+  std::uint64_t lost() const { return lost_.load(); }
 
  private:
   void writer();
+  void fail(std::int64_t tick, const std::string& why) noexcept;
   std::vector<SignalRef> cols_;
   std::vector<Kind> kinds_;
   std::int64_t tick_ns_, period_;
@@ -104,7 +124,10 @@ class Logger {
   alignas(64) std::atomic<std::size_t> head_{0};
   alignas(64) std::atomic<std::size_t> tail_{0};
   std::atomic<bool> running_{false};
-  std::atomic<std::uint64_t> dropped_{0}, written_{0};
+  std::atomic<std::uint64_t> dropped_{0}, written_{0}, lost_{0};
+  std::atomic<std::int64_t> error_tick_{-1};
+  mutable std::mutex error_mutex_;  // writer thread vs the reader of error(); never the stepping thread
+  std::string error_;
   std::thread thread_;
 };
 

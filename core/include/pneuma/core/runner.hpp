@@ -1,11 +1,12 @@
 // Runs a graph: in simulated time (as fast as the CPU allows) or against the wall clock
 // (--pace, --realtime: a dedicated thread on CLOCK_MONOTONIC with absolute sleeps),
-// logging, stopping cleanly through the graph's safe state on SIGINT/SIGTERM, on a
-// block's fault or exception, on a NaN on a port and on a deadline missed beyond the
-// graph's bound.
+// logging, stopping cleanly through the graph's safe state on SIGINT, SIGTERM, SIGHUP
+// and SIGQUIT, on a block's fault or exception, on a NaN on a port and on a deadline
+// missed beyond the graph's bound.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct RunOptions {
   int cpu = -2;       ///< CPU to pin to; -2 = the graph's, -1 = any
   bool time_blocks = true;  ///< per-block execution time histograms when paced
   ControlServer* control = nullptr;  ///< live swaps and status (started and stopped by run_graph)
+  /// Called (on the log writer's thread) when writing the log fails, with the reason.
+  std::function<void(const std::string&)> on_log_error;
 };
 
 struct Event {
@@ -62,22 +65,34 @@ struct RunResult {
   bool interrupted = false;
   std::string reason;  ///< fault or stop reason, with block and time
   std::uint64_t rows = 0, dropped = 0;
+  std::string log_error;        ///< the log writer's first error ("" when none); also an event
+  std::uint64_t log_lost = 0;   ///< rows the failed writer could not write
   double wall_s = 0.0;
   std::vector<Event> events;
   TimingStats timing;  ///< filled by paced runs
 };
 
-/// SIGINT and SIGTERM request a clean stop (safe state, log flushed).
+/// SIGINT, SIGTERM, SIGHUP (a closed terminal or ssh session) and SIGQUIT request a
+/// clean stop (safe state, log flushed, events and statistics written); SIGPIPE and
+/// SIGXFSZ are ignored, so that a closed pipe or a file size limit is a write error and
+/// not the end of the run.
 void install_stop_handlers();
 bool stop_requested();
+/// The signal that asked for the stop (0: none).
+int stop_signal();
 void clear_stop_request();
+/// "SIGINT", "SIGTERM", "SIGHUP", "SIGQUIT" or "signal N".
+std::string signal_name(int sig);
 
 RunResult run_graph(Graph& g, const RunOptions& opts);
 
 /// Log columns from the graph's log section (or every output); errors go to diags.
 std::vector<SignalRef> log_columns(const Graph& g, Diagnostics& diags);
 
-/// Writes `t,tick,event,block,detail` rows.
+/// The events as CSV: `t,tick,event,block,detail` rows.
+std::string events_csv(const Graph& g, const std::vector<Event>& events);
+/// Writes events_csv(); throws std::runtime_error naming the path and the errno text when
+/// the file cannot be written.
 void write_events(const std::string& path, const Graph& g, const std::vector<Event>& events);
 
 }  // namespace pneuma

@@ -1,0 +1,50 @@
+// The files a run reads and writes, handled so that a careless or hostile path can
+// neither hang nor bloat the process nor destroy data:
+//   reading: regular files only (a FIFO, a device or a directory is refused before it
+//     is read, never opened blocking), up to a size limit;
+//   writing: every output is compared with the other outputs and with every input (the
+//     graph and its includes, the plugin libraries) by device and inode after resolving
+//     links, before anything is created or truncated; an output that is a link to a
+//     regular file (or a dangling one) is refused, so that a planted link cannot redirect
+//     a write; write errors carry the path and the errno text.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace pneuma {
+
+/// Reads a whole regular file of at most `max_bytes`. Throws std::runtime_error with a
+/// message naming `what` and the path: missing, unreadable (errno), not a regular file
+/// (which kind), larger than the limit.
+std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
+
+/// "a directory", "a FIFO", "a character device", "a block device", "a socket", "a regular file".
+const char* file_kind(unsigned mode);
+
+/// An input or output of a run: "the log (--log)" and its path.
+struct FileRole {
+  std::string role;
+  std::string path;
+};
+
+/// The collisions and unsafe outputs among `outputs` (against each other and against
+/// `inputs`), one message each; empty when every output is safe to create. Existing
+/// non-regular outputs (/dev/null, a terminal, a pipe) never collide.
+std::vector<std::string> check_output_paths(const std::vector<FileRole>& outputs, const std::vector<FileRole>& inputs);
+
+/// Opens (creates or truncates) an output for writing: O_NOFOLLOW unless the path is a
+/// link to a device or a pipe (/dev/stdout). Throws std::runtime_error naming the path
+/// and the errno text.
+int open_output(const std::string& path, const std::string& what);
+
+/// Writes all of `data` to `fd` (retrying short writes and EINTR); throws
+/// std::runtime_error "cannot write WHAT 'PATH': errno text".
+void write_all(int fd, std::string_view data, const std::string& path, const std::string& what);
+
+/// open_output + write_all + close (a close error is a write error too).
+void write_text_file(const std::string& path, std::string_view text, const std::string& what);
+
+}  // namespace pneuma

@@ -1,0 +1,174 @@
+// Issue 14, items 1 and 5, against a paced run: clients that hang up before their answer,
+// a client that sends a byte every 1.5 s and clients that send nothing neither stop the
+// run nor keep others waiting; the run keeps every tick and ends normally. SIGHUP and
+// SIGQUIT end a paced run like SIGTERM: safe state, events, statistics, whole log.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "graph_fixture.hpp"
+#include "pneuma/core/control_server.hpp"
+
+namespace fs = std::filesystem;
+using pneuma::testing::file_text;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct PacedRun {
+  fs::path dir, graph, log, events, stats, sock, out;
+  int pid = -1;
+};
+
+PacedRun start_paced(const std::string& name, const std::string& duration) {
+  PacedRun r;
+  r.dir = fs::temp_directory_path() / ("pneuma_live_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(r.dir);
+  fs::create_directories(r.dir);
+  r.graph = r.dir / "g.yaml";
+  r.log = r.dir / "log.csv";
+  r.events = r.dir / "events.csv";
+  r.stats = r.dir / "stats.json";
+  r.sock = r.dir / "s.sock";
+  r.out = r.dir / "out.txt";
+  std::ofstream(r.graph) << "tick: 1ms\nduration: " << duration << "\nrealtime: {overrun: catch_up}\nblocks:\n"
+                         << "  w: {type: basic.sine, params: {frequency: 2Hz}}\n"
+                         << "  amp: {type: basic.gain, params: {k: 3}, inputs: {u: w.y}}\n";
+  r.pid = pneuma::testing::spawn_pneuma({"run", r.graph.string(), "--pace", "-q", "--socket", r.sock.string(), "--log",
+                                         r.log.string(), "--events", r.events.string(), "--stats", r.stats.string()},
+                                        r.out.string());
+  for (int i = 0; i < 300 && !fs::exists(r.sock); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return r;
+}
+
+int connect_raw(const fs::path& sock) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::strncpy(a.sun_path, sock.c_str(), sizeof a.sun_path - 1);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// Every tick is in the log: one row per tick, t stepping by exactly 1 ms.
+void expect_every_tick(const fs::path& log, long ticks) {
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);
+  long rows = 0;
+  bool continuous = true;
+  while (std::getline(in, line)) {
+    const long us = std::lround(std::stod(line.substr(0, line.find(','))) * 1e6);
+    if (us != rows * 1000) continuous = false;
+    ++rows;
+  }
+  EXPECT_EQ(rows, ticks);
+  EXPECT_TRUE(continuous);
+}
+
+TEST(ControlLive, ClientsThatHangUpNeverStopTheRun) {
+  PacedRun r = start_paced("hangup", "3s");
+  ASSERT_TRUE(fs::exists(r.sock)) << file_text(r.out.string());
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  for (int i = 0; i < 40; ++i) {
+    const int fd = connect_raw(r.sock);
+    ASSERT_GE(fd, 0);
+    if (i % 4 != 3) {
+      const char* req = i == 20 ? "set amp.k=2\n" : "status\n";
+      ASSERT_GT(::send(fd, req, std::strlen(req), MSG_NOSIGNAL), 0);
+    }
+    ::close(fd);  // before the answer
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const std::string status = pneuma::control_request(r.sock.string(), "status", 2000);
+  EXPECT_EQ(status.rfind("ok: tick ", 0), 0u) << status;
+  EXPECT_NE(status.find("amp  basic.gain"), std::string::npos) << status;
+  const int code = pneuma::testing::wait_pneuma(r.pid, 30);
+  EXPECT_EQ(code, 0) << file_text(r.out.string());
+  expect_every_tick(r.log, 3000);
+  EXPECT_NE(file_text(r.stats.string()).find("\"executed\":3000"), std::string::npos) << file_text(r.stats.string());
+  // the set whose client left was still made, and recorded
+  EXPECT_NE(file_text(r.events.string()).find(",set,amp,\"from basic.gain (basic 1.0.0) to basic.gain (basic 1.0.0) k=2\""),
+            std::string::npos)
+      << file_text(r.events.string());
+  EXPECT_FALSE(fs::exists(r.sock));
+}
+
+TEST(ControlLive, ASlowClientAndSilentOnesStarveNobody) {
+  PacedRun r = start_paced("slow", "4s");
+  ASSERT_TRUE(fs::exists(r.sock)) << file_text(r.out.string());
+  std::vector<int> silent;
+  for (int i = 0; i < 5; ++i) silent.push_back(connect_raw(r.sock));
+  std::string slow_answer;
+  std::thread slow([&] {
+    const int fd = connect_raw(r.sock);
+    for (char c : std::string("stat")) {  // a byte every 1.5 s: it never finishes its line
+      if (::send(fd, &c, 1, MSG_NOSIGNAL) <= 0) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+      char buf[512];
+      const ssize_t n = ::recv(fd, buf, sizeof buf, MSG_DONTWAIT);
+      if (n > 0) {
+        slow_answer.assign(buf, static_cast<std::size_t>(n));
+        break;
+      }
+      if (n == 0) break;
+    }
+    ::close(fd);
+  });
+  double worst_ms = 0;
+  int answered = 0;
+  for (int i = 0; i < 10; ++i) {
+    const auto t0 = Clock::now();
+    const std::string a = pneuma::control_request(r.sock.string(), "status", 3000);
+    worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    answered += a.rfind("ok: tick ", 0) == 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  }
+  slow.join();
+  for (int fd : silent) ::close(fd);
+  EXPECT_EQ(answered, 10);
+  EXPECT_LT(worst_ms, 1000.0);  // main made each one wait for the slow client (2 s per byte)
+  EXPECT_EQ(slow_answer, "error: no whole request line within 2000 ms\n");
+  const int code = pneuma::testing::wait_pneuma(r.pid, 30);
+  EXPECT_EQ(code, 0) << file_text(r.out.string());
+  expect_every_tick(r.log, 4000);
+}
+
+void paced_stop_with(int sig, const std::string& name) {
+  PacedRun r = start_paced("sig" + std::to_string(sig), "100s");
+  ASSERT_TRUE(fs::exists(r.sock)) << file_text(r.out.string());
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  kill(r.pid, sig);
+  const int code = pneuma::testing::wait_pneuma(r.pid, 20);
+  const std::string out = file_text(r.out.string());
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("pneuma run: stopped by " + name + " at t = "), std::string::npos) << out;
+  EXPECT_NE(file_text(r.events.string()).find(",stop,,\"stopped by " + name), std::string::npos);
+  std::smatch m;
+  const std::string stats = file_text(r.stats.string());
+  ASSERT_TRUE(std::regex_search(stats, m, std::regex("\"executed\":([0-9]+)"))) << stats;
+  const long executed = std::stol(m[1]);
+  EXPECT_GT(executed, 300);
+  // the stopping tick is in the log too (it ran; the loop ends after it)
+  expect_every_tick(r.log, executed + 1);
+  EXPECT_FALSE(fs::exists(r.sock));
+}
+
+TEST(ControlLive, SighupEndsAPacedRunLikeSigterm) { paced_stop_with(SIGHUP, "SIGHUP"); }
+TEST(ControlLive, SigquitEndsAPacedRunLikeSigterm) { paced_stop_with(SIGQUIT, "SIGQUIT"); }
+
+}  // namespace

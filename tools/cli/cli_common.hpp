@@ -1,0 +1,27 @@
+// Helpers shared by the CLI's command files: option parsing and graph loading.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include <boost/program_options.hpp>
+
+#include "commands.hpp"
+#include "pneuma/core/graph.hpp"
+
+namespace pneuma::cli {
+
+struct Parsed {
+  boost::program_options::variables_map vm;
+  bool help = false;
+};
+
+/// Parses `args`; returns nullopt after printing a usage error (exit 2).
+std::optional<Parsed> parse(const Args& args, boost::program_options::options_description& opts,
+                            const char* positional, const char* usage);
+/// --graph, --set, --plugin-path.
+void add_graph_options(boost::program_options::options_description& o);
+/// Loads the graph or prints every diagnostic; nullptr means exit 1.
+std::unique_ptr<Graph> load(const boost::program_options::variables_map& vm);
+
+}  // namespace pneuma::cli

@@ -1,0 +1,222 @@
+// `pneuma run`: every output is checked against the others and against every input before
+// anything is created (files.hpp), the outputs that are written at the end (events,
+// statistics) are opened before the run so that an unwritable place is an error before
+// the first tick, and every write error is an error with the errno text and exit 1.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "pneuma/core/control_server.hpp"
+#include "pneuma/core/files.hpp"
+#include "pneuma/core/runner.hpp"
+#include "pneuma/core/units.hpp"
+
+namespace po = boost::program_options;
+
+namespace pneuma::cli {
+
+namespace {
+
+// An output written at the end of the run, opened (created) before it starts.
+class LateOutput {
+ public:
+  LateOutput(std::string path, std::string what) : path_(std::move(path)), what_(std::move(what)) {
+    if (!path_.empty()) fd_ = open_output(path_, what_);
+  }
+  ~LateOutput() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  LateOutput(const LateOutput&) = delete;
+  LateOutput& operator=(const LateOutput&) = delete;
+  bool open() const { return fd_ >= 0; }
+  /// Writes and closes; false after printing the error.
+  bool write(const std::string& text) {
+    try {
+      write_all(fd_, text, path_, what_);
+      const int fd = fd_;
+      fd_ = -1;
+      if (::close(fd) != 0) throw std::runtime_error("cannot write " + what_ + " '" + path_ + "': " + std::strerror(errno));
+      return true;
+    } catch (const std::exception& e) {
+      std::cerr << "pneuma run: error: " << e.what() << "\n";
+      return false;
+    }
+  }
+
+ private:
+  std::string path_, what_;
+  int fd_ = -1;
+};
+
+std::string events_path_for(const std::string& log) {
+  return (log.size() > 4 && log.ends_with(".csv") ? log.substr(0, log.size() - 4) : log) + ".events.csv";
+}
+
+// The inputs an output must never overwrite: the graph and its includes, the plugin
+// libraries the graph loaded, the libraries its scheduled swaps load.
+std::vector<FileRole> run_inputs(const Graph& g) {
+  std::vector<FileRole> in;
+  for (const auto& f : g.spec().sources) in.push_back({"the graph file", f});
+  for (const auto& [name, lib] : g.libraries()) in.push_back({"the loaded plugin library", lib->path()});
+  for (const auto& s : g.spec().swaps)
+    if (!s.library.empty()) in.push_back({"the swap library", s.library});
+  return in;
+}
+
+}  // namespace
+
+int cmd_run(const Args& args) {
+  const char* usage = "usage: pneuma run GRAPH [--duration S] [--set K=V]... [--log FILE] [--realtime | --pace] [--stats FILE]";
+  po::options_description o("options");
+  add_graph_options(o);
+  o.add_options()("duration,d", po::value<std::string>(), "simulated time to run, e.g. 20s (overrides the graph)")(
+      "log,l", po::value<std::string>(), "CSV log file (overrides log.file)")(
+      "events", po::value<std::string>(), "events CSV (faults, stops); default: LOG with .events.csv")(
+      "realtime", "run against the wall clock on a real-time thread (SCHED_FIFO, mlockall, affinity when permitted)")(
+      "pace", "run the simulation paced to the wall clock (no real-time privileges asked)")(
+      "priority", po::value<int>(), "SCHED_FIFO priority with --realtime (1-99; default: the graph's, 80)")(
+      "cpu", po::value<int>(), "pin the real-time thread to this CPU")(
+      "stats", po::value<std::string>(), "write timing statistics (JSON) to this file (with --pace or --realtime)")(
+      "socket", po::value<std::string>(), "control socket for live swap/set/status (overrides control_socket)")(
+      "quiet,q", "no progress bar or summary");
+  auto p = parse(args, o, "graph", usage);
+  if (!p) return 2;
+  if (p->help) return 0;
+  const auto& vm = p->vm;
+  if (!vm.count("graph")) {
+    std::cerr << "pneuma run: missing GRAPH\n" << usage << "\n";
+    return 2;
+  }
+  if (vm.count("realtime") && vm.count("pace")) {
+    std::cerr << "pneuma run: --realtime and --pace exclude each other\n";
+    return 2;
+  }
+  const Pacing pacing = vm.count("realtime") ? Pacing::realtime : vm.count("pace") ? Pacing::pace : Pacing::none;
+  if (vm.count("stats") && pacing == Pacing::none) {
+    std::cerr << "pneuma run: --stats needs --pace or --realtime (a simulated run has no timing to report)\n";
+    return 2;
+  }
+  auto g = load(vm);
+  if (!g) return 1;
+  std::optional<std::int64_t> dur = g->spec().duration_ns;
+  if (vm.count("duration")) {
+    std::string why;
+    dur = parse_duration_ns(vm["duration"].as<std::string>(), why);
+    if (dur && *dur >= 0 && *dur % g->tick_ns() != 0)
+      why = format_duration(*dur) + " is not a whole multiple of the tick (" + format_duration(g->tick_ns()) + ")";
+    if (!why.empty() || !dur || *dur < 0) {
+      std::cerr << "pneuma run: --duration: " << (why.empty() ? "must not be negative" : why) << "\n";
+      return 2;
+    }
+  }
+  if (!dur) {
+    std::cerr << g->spec().file << ":" << g->spec().tick_loc.line
+              << ":1: error: no duration: add 'duration: 10s' to the graph or pass --duration\n";
+    return 1;
+  }
+  Diagnostics d;
+  RunOptions ro;
+  ro.ticks = *dur / g->tick_ns();
+  ro.columns = log_columns(*g, d);
+  if (!d.empty()) {
+    d.print(std::cerr);
+    return 1;
+  }
+  const auto& ls = g->spec().log;
+  ro.log_period_ticks = ls.period_ns ? ls.period_ns / g->tick_ns() : 1;
+  const std::string file = vm.count("log") ? vm["log"].as<std::string>() : ls.file;
+  const std::string events_arg = vm.count("events") ? vm["events"].as<std::string>() : "";
+  const std::string events = !events_arg.empty() ? events_arg : file.empty() ? "" : events_path_for(file);
+  const std::string stats = vm.count("stats") ? vm["stats"].as<std::string>() : "";
+  const std::string socket = vm.count("socket") ? vm["socket"].as<std::string>() : g->spec().control_socket;
+
+  std::vector<FileRole> outputs;
+  if (!file.empty()) outputs.push_back({"the log", file});
+  if (!events.empty()) outputs.push_back({events_arg.empty() ? "the events file (LOG.events.csv)" : "the events file (--events)", events});
+  if (!stats.empty()) outputs.push_back({"the statistics file (--stats)", stats});
+  if (!socket.empty()) outputs.push_back({"the control socket", socket});
+  if (const auto errors = check_output_paths(outputs, run_inputs(*g)); !errors.empty()) {
+    for (const auto& e : errors) std::cerr << "pneuma run: error: " << e << "\n";
+    std::cerr << "pneuma run: nothing was run or written\n";
+    return 1;
+  }
+
+  std::unique_ptr<CsvSink> sink;
+  std::unique_ptr<LateOutput> events_out, stats_out;
+  std::unique_ptr<ControlServer> server;
+  try {
+    if (!file.empty()) sink = std::make_unique<CsvSink>(file);
+    events_out = std::make_unique<LateOutput>(events_arg, "events file");
+    stats_out = std::make_unique<LateOutput>(stats, "statistics file");
+    if (!socket.empty()) server = std::make_unique<ControlServer>(*g, socket);
+  } catch (const std::exception& e) {
+    std::cerr << "pneuma run: error: " << e.what() << "\n";
+    return 1;
+  }
+  ro.sink = sink.get();
+  ro.control = server.get();
+  ro.pacing = pacing;
+  const bool quiet = vm.count("quiet") > 0;
+  if (vm.count("priority")) {
+    ro.priority = vm["priority"].as<int>();
+    if (ro.priority < 1 || ro.priority > 99) {
+      std::cerr << "pneuma run: --priority must be in [1, 99]\n";
+      return 2;
+    }
+  }
+  if (vm.count("cpu")) ro.cpu = vm["cpu"].as<int>();
+  ro.progress = !quiet && isatty(STDERR_FILENO) && ro.pacing == Pacing::none;
+  ro.on_log_error = [](const std::string& why) {
+    std::fprintf(stderr, "pneuma run: error: %s (the run goes on; the log is incomplete from here)\n", why.c_str());
+  };
+  if (server && !quiet) std::cerr << "control socket: " << socket << "\n";
+  install_stop_handlers();
+  RunResult r = run_graph(*g, ro);
+
+  bool wrote = true, have_events = false;
+  if (events_out->open()) {
+    have_events = events_out->write(events_csv(*g, r.events));
+    wrote = have_events;
+  } else if (!events.empty() && !r.events.empty()) {
+    try {
+      write_events(events, *g, r.events);
+      have_events = true;
+    } catch (const std::exception& e) {
+      std::cerr << "pneuma run: error: " << e.what() << "\n";
+      wrote = false;
+    }
+  }
+  if (ro.pacing != Pacing::none) {
+    if (!quiet) std::cerr << r.timing.report();
+    if (stats_out->open()) wrote = stats_out->write(r.timing.json() + "\n") && wrote;
+  }
+  if (!quiet || r.faulted || r.interrupted) {
+    const double sim = static_cast<double>(r.ticks) * g->tick_s();
+    std::fprintf(stderr, "ran %lld ticks (%.3f s simulated) in %.3f s wall (%.0fx real time)", static_cast<long long>(r.ticks),
+                 sim, r.wall_s, r.wall_s > 0 ? sim / r.wall_s : 0.0);
+    if (sink) std::fprintf(stderr, "; log %s: %llu rows, %llu dropped", file.c_str(),
+                           static_cast<unsigned long long>(r.rows), static_cast<unsigned long long>(r.dropped));
+    std::fprintf(stderr, "\n");
+  }
+  if (r.faulted || r.interrupted) {
+    std::cerr << "pneuma run: " << r.reason << "; the graph went to its safe state"
+              << (have_events ? " (events: " + events + ")" : "") << "\n";
+    return 1;
+  }
+  if (!r.log_error.empty()) {
+    std::cerr << "pneuma run: error: the log is incomplete: " << r.log_lost << " rows were lost after: " << r.log_error
+              << "\n";
+    return 1;
+  }
+  if (r.dropped) {
+    std::cerr << "pneuma run: error: " << r.dropped << " log rows could not be written\n";
+    return 1;
+  }
+  return wrote ? 0 : 1;
+}
+
+}  // namespace pneuma::cli
