@@ -39,4 +39,9 @@ add_library(pneuma_core STATIC
 )
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_compile_definitions(pneuma_core PUBLIC BOOST_DLL_USE_STD_FS)
-target_link_libraries(pneuma_core PUBLIC pneuma_api yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+# libyaml (the C parser) reads graph files: yaml-cpp's scanner alone took over a second for
+# 100 000 blocks. yaml-cpp stays public for the code that reads other YAML (job files).
+find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)
+find_library(LIBYAML_LIBRARY yaml REQUIRED)
+target_include_directories(pneuma_core PRIVATE ${LIBYAML_INCLUDE_DIR})
+target_link_libraries(pneuma_core PUBLIC pneuma_api yaml-cpp Threads::Threads ${CMAKE_DL_LIBS} PRIVATE ${LIBYAML_LIBRARY})

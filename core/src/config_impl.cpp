@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 
 #include "pneuma/core/units.hpp"
 #include "pneuma/plugin.hpp"
@@ -13,10 +13,9 @@ namespace {
 
 std::string num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
+  char b[32];
+  std::snprintf(b, sizeof b, "%.12g", v);  // as an ostream with precision 12, without building one per parameter
+  return b;
 }
 
 std::string range_str(double lo, double hi) {
@@ -254,10 +253,10 @@ void ConfigImpl::declare_output(std::string_view name, Kind kind, const OutputDo
 
 void ConfigImpl::finish() {
   if (params_.is_map() && !describing_) {
-    std::vector<std::string> known;
-    for (const auto& p : inst_.params) known.push_back(p.name);
     for (const auto& [k, v] : params_.map)
       if (!consumed_.contains(k.scalar)) {
+        std::vector<std::string> known;
+        for (const auto& p : inst_.params) known.push_back(p.name);
         diags_.error(k.loc, "block '" + inst_.name + "' (" + inst_.type + ") has no parameter '" + k.scalar + "'" +
                                 (known.empty() ? "; it takes none" : "; parameters: " + list_str(known)));
         failed_ = true;

@@ -5,7 +5,7 @@
 namespace pneuma {
 
 std::string Diagnostic::str() const {
-  std::string s = loc.file.empty() ? std::string("<graph>") : loc.file;
+  std::string s = loc.file.empty() ? std::string("<graph>") : loc.file.str();
   s += ':' + std::to_string(loc.line) + ':' + std::to_string(loc.col) + ": error: " + message;
   return s;
 }

@@ -75,6 +75,7 @@ class GraphBuilder {
   bool run(PluginLoader& loader) {
     const auto& spec = g_.spec_;
     g_.tick_ns_ = spec.tick_ns;
+    g_.blocks_.reserve(spec.blocks.size());
     for (const auto& bs : spec.blocks) instantiate(bs, loader);
     for (std::size_t b = 0; b < g_.blocks_.size(); ++b) g_.index_.emplace(g_.blocks_[b].name, b);
     if (!allocate()) return false;
@@ -259,25 +260,25 @@ class GraphBuilder {
     std::set<std::string> known;
     for (auto& in : inst.inputs) {
       known.insert(in.name);
-      const std::string who = "block '" + inst.name + "': input '" + in.name + "'";
+      auto who = [&] { return "block '" + inst.name + "': input '" + in.name + "'"; };  // for errors only
       const YNode* v = bs.inputs.is_map() ? bs.inputs.find(in.name) : nullptr;
       if (v == nullptr) {
         d_.error(bs.inputs.is_map() ? bs.inputs.loc : inst.loc,
-                 who + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
+                 who() + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
                      ") is not connected; add 'inputs: {" + in.name + ": BLOCK.PORT}'");
         continue;
       }
       in.loc = v->loc;
       auto ref = v->is_scalar() ? parse_source(v->scalar) : std::nullopt;
       if (!ref) {
-        constant(in, *v, who);
+        constant(in, *v, who());
         continue;
       }
       in.source = v->scalar;
       const auto found = g_.index_.find(ref->block);
       const auto src = found == g_.index_.end() ? g_.blocks_.end() : g_.blocks_.begin() + static_cast<std::ptrdiff_t>(found->second);
       if (src == g_.blocks_.end()) {
-        d_.error(v->loc, who + ": no block named '" + ref->block + "'");
+        d_.error(v->loc, who() + ": no block named '" + ref->block + "'");
         continue;
       }
       if (!src->block) continue;  // its own error was reported
@@ -285,7 +286,7 @@ class GraphBuilder {
       if (port == src->outputs.end()) {
         std::vector<std::string> outs;
         for (const auto& o : src->outputs) outs.push_back(o.name + " (" + to_string(o.type) + ")");
-        d_.error(v->loc, who + ": block '" + src->name + "' (" + src->type + ") has no output '" + ref->port +
+        d_.error(v->loc, who() + ": block '" + src->name + "' (" + src->type + ") has no output '" + ref->port +
                              "'; outputs: " + (outs.empty() ? "none" : join(outs)));
         continue;
       }
@@ -293,7 +294,7 @@ class GraphBuilder {
       std::size_t slot = port->slot;
       if (ref->elem >= 0) {
         if (ref->elem >= static_cast<int>(st.size)) {
-          d_.error(v->loc, who + ": index " + std::to_string(ref->elem) + " is out of range for '" + src->name + "." +
+          d_.error(v->loc, who() + ": index " + std::to_string(ref->elem) + " is out of range for '" + src->name + "." +
                                port->name + "' (" + to_string(st) + ")");
           continue;
         }
@@ -301,7 +302,7 @@ class GraphBuilder {
         st.size = 1;
       }
       if (!(st == in.type)) {
-        d_.error(v->loc, "type mismatch: " + who + " is " + to_string(in.type) + " but '" + v->scalar + "' is " +
+        d_.error(v->loc, "type mismatch: " + who() + " is " + to_string(in.type) + " but '" + v->scalar + "' is " +
                              to_string(st) + (st.kind == in.type.kind && ref->elem < 0 && st.size > 1 && in.type.size == 1
                                                   ? "; select an element with " + v->scalar + "[i]"
                                                   : ""));

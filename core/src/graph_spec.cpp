@@ -121,7 +121,9 @@ std::optional<std::int64_t> duration_value(const YNode& n, const std::string& wh
   return ns;
 }
 
-void read_block(const YNode& key, const YNode& body, GraphSpec& g, Diagnostics& diags) {
+// The block's params and inputs are moved out of the document (nothing reads them there
+// again): a graph of 100 000 blocks is not copied node by node.
+void read_block(const YNode& key, YNode& body, GraphSpec& g, Diagnostics& diags) {
   BlockSpec b;
   b.name = key.scalar;
   b.loc = key.loc;
@@ -149,14 +151,14 @@ void read_block(const YNode& key, const YNode& body, GraphSpec& g, Diagnostics& 
     b.offset_loc = o->loc;
     if (auto ns = duration_value(*o, "offset", diags)) b.offset_ns = *ns;
   }
-  if (const YNode* p = body.find("params")) {
+  if (YNode* p = body.find("params")) {
     if (!p->is_map() && !p->is_null()) diags.error(p->loc, "block '" + b.name + "': 'params' expects a map of NAME: VALUE");
-    else b.params = *p;
+    else b.params = std::move(*p);
   }
-  if (const YNode* i = body.find("inputs")) {
+  if (YNode* i = body.find("inputs")) {
     if (!i->is_map() && !i->is_null())
       diags.error(i->loc, "block '" + b.name + "': 'inputs' expects a map of PORT: BLOCK.PORT");
-    else b.inputs = *i;
+    else b.inputs = std::move(*i);
   }
   g.blocks.push_back(std::move(b));
 }
@@ -320,15 +322,18 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
       }
   }
   for (const auto& p : opts.plugin_paths) g.plugin_paths.push_back(p);
-  if (const YNode* b = root.find("blocks")) {
+  if (YNode* b = root.find("blocks")) {
     if (!b->is_map()) diags.error(b->loc, "'blocks' expects a map of NAME: {type, params, inputs}");
-    else
-      for (const auto& [k, v] : b->map) read_block(k, v, g, diags);
+    else {
+      g.blocks.reserve(b->map.size());
+      for (auto& [k, v] : b->map) read_block(k, v, g, diags);
+    }
   } else {
     diags.error(root.loc, "the graph has no 'blocks' section");
   }
   if (const YNode* l = root.find("log")) read_log(*l, g, diags);
-  g.root = std::move(root);
+  // the document is not kept: every section is read into the spec (its blocks' params and
+  // inputs were moved out of it), and a big graph's skeleton would only hold memory
   return g;
 }
 

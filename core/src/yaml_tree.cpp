@@ -1,7 +1,6 @@
 #include "pneuma/core/yaml_tree.hpp"
 
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
+#include <yaml.h>
 
 #include <sstream>
 #include <unordered_map>
@@ -60,7 +59,7 @@ namespace {
 
 // Thrown by the builder when a document passes a limit or aliases its own ancestor.
 struct Refused {
-  YAML::Mark mark;
+  yaml_mark_t mark;
   std::string what;
 };
 
@@ -70,63 +69,53 @@ std::string count_text(std::size_t n) {
   return s;
 }
 
-// Builds the tree from the parser's events (no yaml-cpp node tree in between). An alias
-// is a copy of its anchor's node: the copies, and the anchors kept to copy from, are
-// counted against kMaxYamlAliasNodes before they are made, so that a few hundred bytes
-// of nested aliases (a "billion laughs") are refused instead of expanded.
-class TreeBuilder final : public YAML::EventHandler {
- public:
-  TreeBuilder(const std::string& file, Diagnostics& diags, int line_offset, int col_offset, const YamlLimits& limits)
-      : file_(file), diags_(diags), line_offset_(line_offset), col_offset_(col_offset), limits_(limits) {}
+// What yaml-cpp and YAML 1.2's core schema read as null.
+bool null_text(std::string_view v) { return v.empty() || v == "~" || v == "null" || v == "Null" || v == "NULL"; }
 
-  Location loc_of(const YAML::Mark& m) const {
-    if (m.is_null()) return {file_, 0, 0};
-    return {file_, m.line + 1 + line_offset_, m.column + 1 + (m.line == 0 ? col_offset_ : 0)};
+// Builds the tree from libyaml's events (libyaml: a C parser some ten times faster than
+// yaml-cpp's scanner, which alone took over a second for 100 000 blocks). An alias is a
+// copy of its anchor's node: the copies, and the anchors kept to copy from, are counted
+// against the alias limit before they are made, so that a few hundred bytes of nested
+// aliases (a "billion laughs") are refused instead of expanded. Nesting is bounded too:
+// the tree is freed recursively.
+class TreeBuilder {
+ public:
+  static constexpr std::size_t kMaxDepth = 256;
+  static constexpr std::size_t kIndexFrom = 16;  // maps this long find duplicate keys through a hash index
+
+  TreeBuilder(const std::string& file, Diagnostics& diags, int line_offset, int col_offset, const YamlLimits& limits)
+      : name_(file), diags_(diags), line_offset_(line_offset), col_offset_(col_offset), limits_(limits) {}
+
+  Location loc_of(const yaml_mark_t& m) const {
+    return {name_, static_cast<int>(m.line) + 1 + line_offset_,
+            static_cast<int>(m.column) + 1 + (m.line == 0 ? col_offset_ : 0)};
   }
   YNode take_root() { return std::move(root_); }
+  bool done() const { return done_; }
 
-  void OnDocumentStart(const YAML::Mark&) override {}
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override {
-    YNode n;
-    n.loc = loc_of(m);
-    leaf(std::move(n), anchor, m);
+  void event(const yaml_event_t& e) {
+    switch (e.type) {
+      case YAML_SCALAR_EVENT: scalar(e); break;
+      case YAML_ALIAS_EVENT: alias(e); break;
+      case YAML_SEQUENCE_START_EVENT: open(YNode::Type::sequence, e.data.sequence_start.anchor, e.start_mark); break;
+      case YAML_MAPPING_START_EVENT: open(YNode::Type::map, e.data.mapping_start.anchor, e.start_mark); break;
+      case YAML_SEQUENCE_END_EVENT:
+      case YAML_MAPPING_END_EVENT: close(); break;
+      case YAML_DOCUMENT_END_EVENT: done_ = true; break;  // the first document only, as yaml-cpp's Load
+      default: break;
+    }
   }
-  void OnScalar(const YAML::Mark& m, const std::string& tag, YAML::anchor_t anchor, const std::string& value) override {
-    YNode n;
-    n.type = YNode::Type::scalar;
-    n.scalar = value;
-    n.quoted = tag == "!";  // the parser's non-specific tag of a quoted scalar
-    n.loc = loc_of(m);
-    leaf(std::move(n), anchor, m);
-  }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t anchor) override {
-    if (anchor >= anchors_.size() || !anchors_[anchor].ready)
-      throw Refused{m, "an alias refers to a node that contains it (a recursive structure)"};
-    const Anchor& a = anchors_[anchor];
-    charge_alias(a.nodes, m);  // before the copy is made
-    charge(a.nodes, m);
-    place(YNode(a.node), m);
-  }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
-    open(YNode::Type::sequence, anchor, m);
-  }
-  void OnSequenceEnd() override { close(); }
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
-    open(YNode::Type::map, anchor, m);
-  }
-  void OnMapEnd() override { close(); }
 
  private:
   struct Frame {
     YNode node;
-    YAML::anchor_t anchor = 0;
+    std::string anchor;
     std::size_t nodes_before = 0;
     std::string parent_key;  // the key this node is the value of (duplicate-key messages)
     bool have_key = false, skip_value = false;
     YNode key;
-    std::unordered_map<std::string, int> first_line;  // maps: key → line of its first use
-    YAML::Mark mark;
+    std::unordered_map<std::string, int> index;  // long maps: key → line of its first use
+    yaml_mark_t mark{};
   };
   struct Anchor {
     bool ready = false;
@@ -136,52 +125,99 @@ class TreeBuilder final : public YAML::EventHandler {
 
   // Every node made counts against limits_.nodes; copies made for aliases, and the
   // anchors kept to copy from, also against limits_.alias_nodes.
-  void charge(std::size_t n, const YAML::Mark& m) {
+  void charge(std::size_t n, const yaml_mark_t& m) {
     nodes_ += n;
     if (nodes_ > limits_.nodes)
       throw Refused{m, "the document has more than " + count_text(limits_.nodes) +
                            " YAML nodes (aliases expanded); split it or use includes"};
   }
-  void charge_alias(std::size_t n, const YAML::Mark& m) {
+  void charge_alias(std::size_t n, const yaml_mark_t& m) {
     alias_nodes_ += n;
     if (alias_nodes_ > limits_.alias_nodes)
       throw Refused{m, "aliases expand to more than " + count_text(limits_.alias_nodes) +
                            " YAML nodes (nested anchors and aliases: an alias bomb?); write the values out or use "
                            "includes"};
   }
-  void keep_anchor(YAML::anchor_t anchor, const YNode& n, std::size_t nodes, const YAML::Mark& m) {
-    if (anchor == 0) return;
+  void keep_anchor(const std::string& anchor, const YNode& n, std::size_t nodes, const yaml_mark_t& m) {
+    if (anchor.empty()) return;
     charge_alias(nodes, m);
-    if (anchors_.size() <= anchor) anchors_.resize(anchor + 1);
     anchors_[anchor] = {true, n, nodes};
   }
-  void leaf(YNode n, YAML::anchor_t anchor, const YAML::Mark& m) {
-    charge(1, m);
-    keep_anchor(anchor, n, 1, m);
-    place(std::move(n), m);
+  static std::string text(const yaml_char_t* s) { return s ? reinterpret_cast<const char*>(s) : ""; }
+
+  void scalar(const yaml_event_t& e) {
+    const auto& sc = e.data.scalar;
+    const std::string_view v(reinterpret_cast<const char*>(sc.value), sc.length);
+    YNode n;
+    n.loc = loc_of(e.start_mark);
+    if (sc.style == YAML_PLAIN_SCALAR_STYLE && sc.tag == nullptr && null_text(v)) {
+      n.type = YNode::Type::null;
+    } else {
+      n.type = YNode::Type::scalar;
+      n.scalar = std::string(v);
+      n.quoted = sc.style != YAML_PLAIN_SCALAR_STYLE;  // quoted, literal or folded
+    }
+    charge(1, e.start_mark);
+    keep_anchor(text(sc.anchor), n, 1, e.start_mark);
+    place(std::move(n));
   }
-  void open(YNode::Type type, YAML::anchor_t anchor, const YAML::Mark& m) {
+  void alias(const yaml_event_t& e) {
+    const std::string name = text(e.data.alias.anchor);
+    const auto it = anchors_.find(name);
+    if (it == anchors_.end()) throw Refused{e.start_mark, "the alias *" + name + " names no anchor (&" + name + ") before it"};
+    if (!it->second.ready)
+      throw Refused{e.start_mark, "the alias *" + name + " refers to a node that contains it (a recursive structure)"};
+    charge_alias(it->second.nodes, e.start_mark);  // before the copy is made
+    charge(it->second.nodes, e.start_mark);
+    place(YNode(it->second.node));
+  }
+  void open(YNode::Type type, const yaml_char_t* anchor, const yaml_mark_t& m) {
     charge(1, m);
+    if (stack_.size() >= kMaxDepth) throw Refused{m, "the document nests deeper than " + std::to_string(kMaxDepth) + " levels"};
     Frame f;
     f.node.type = type;
     f.node.loc = loc_of(m);
-    f.anchor = anchor;
+    f.anchor = text(anchor);
     f.nodes_before = nodes_ - 1;
     f.mark = m;
     if (!stack_.empty()) {
       const Frame& p = stack_.back();
       f.parent_key = p.node.is_map() ? (p.have_key ? p.key.scalar : std::string()) : p.parent_key;
     }
-    if (anchor != 0 && anchors_.size() <= anchor) anchors_.resize(anchor + 1);  // not ready: aliases to it are refused
+    if (!f.anchor.empty()) anchors_[f.anchor] = {};  // not ready: an alias to it from inside is refused
     stack_.push_back(std::move(f));
   }
   void close() {
     Frame f = std::move(stack_.back());
     stack_.pop_back();
     keep_anchor(f.anchor, f.node, nodes_ - f.nodes_before, f.mark);
-    place(std::move(f.node), f.mark);
+    place(std::move(f.node));
   }
-  void place(YNode n, const YAML::Mark&) {
+  // Line of the first use of `key` in the map being built, or 0.
+  static int first_use(Frame& p, const std::string& key) {
+    if (p.node.map.size() < kIndexFrom) {
+      for (const auto& [k, v] : p.node.map)
+        if (k.scalar == key) return k.loc.line;
+      return 0;
+    }
+    if (p.index.empty())
+      for (const auto& [k, v] : p.node.map) p.index.emplace(k.scalar, k.loc.line);
+    const auto it = p.index.find(key);
+    return it == p.index.end() ? 0 : it->second;
+  }
+  void duplicate(const Frame& p, const YNode& k, int first) {
+    const std::string line = std::to_string(first);
+    const std::string& parent = p.parent_key;
+    if (parent == "inputs")
+      diags_.error(k.loc, "input '" + k.scalar + "' has two sources (the first at line " + line +
+                              "); an input takes exactly one");
+    else if (parent == "blocks")
+      diags_.error(k.loc, "duplicate block name '" + k.scalar + "' (first defined at line " + line +
+                              "); block names must be unique");
+    else
+      diags_.error(k.loc, "duplicate key '" + k.scalar + "' (first given at line " + line + "); each key may appear once");
+  }
+  void place(YNode n) {
     if (stack_.empty()) {
       root_ = std::move(n);
       return;
@@ -197,17 +233,8 @@ class TreeBuilder final : public YAML::EventHandler {
       if (!n.is_scalar()) {
         diags_.error(n.loc, "map keys must be plain names, found " + std::string(n.type_name()));
         p.skip_value = true;
-      } else if (auto [it, fresh] = p.first_line.emplace(n.scalar, n.loc.line); !fresh) {
-        const std::string first = std::to_string(it->second);
-        if (p.parent_key == "inputs")
-          diags_.error(n.loc, "input '" + n.scalar + "' has two sources (the first at line " + first +
-                                  "); an input takes exactly one");
-        else if (p.parent_key == "blocks")
-          diags_.error(n.loc, "duplicate block name '" + n.scalar + "' (first defined at line " + first +
-                                  "); block names must be unique");
-        else
-          diags_.error(n.loc, "duplicate key '" + n.scalar + "' (first given at line " + first +
-                                  "); each key may appear once");
+      } else if (const int first = first_use(p, n.scalar); first != 0) {
+        duplicate(p, n, first);
         p.skip_value = true;
       }
       p.key = std::move(n);
@@ -215,19 +242,31 @@ class TreeBuilder final : public YAML::EventHandler {
     }
     p.have_key = false;
     if (p.skip_value) return;
-    if (n.loc.line == 0) n.loc = p.key.loc;
     p.node.map.emplace_back(std::move(p.key), std::move(n));
     p.key = YNode{};
+    if (!p.index.empty()) p.index.emplace(p.node.map.back().first.scalar, p.node.map.back().first.loc.line);
   }
 
-  const std::string& file_;
+  FileName name_;  // one string for every node's Location
   Diagnostics& diags_;
   int line_offset_, col_offset_;
   YamlLimits limits_;
   std::vector<Frame> stack_;
-  std::vector<Anchor> anchors_;
+  std::unordered_map<std::string, Anchor> anchors_;
   std::size_t nodes_ = 0, alias_nodes_ = 0;
   YNode root_;
+  bool done_ = false;
+};
+
+struct Parser {
+  yaml_parser_t p;
+  Parser() { yaml_parser_initialize(&p); }
+  ~Parser() { yaml_parser_delete(&p); }
+};
+
+struct Event {
+  yaml_event_t e{};
+  ~Event() { yaml_event_delete(&e); }
 };
 
 }  // namespace
@@ -241,21 +280,30 @@ YNode parse_yaml(const std::string& text, const std::string& file, Diagnostics& 
     return none;
   }
   TreeBuilder b(file, diags, line_offset, col_offset, limits);
+  Parser parser;
+  yaml_parser_set_input_string(&parser.p, reinterpret_cast<const unsigned char*>(text.data()), text.size());
   try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    parser.HandleNextDocument(b);
-    YNode out = b.take_root();
-    if (out.loc.line == 0) out.loc = {file, 1, 1};
-    return out;
+    while (!b.done()) {
+      Event ev;
+      if (!yaml_parser_parse(&parser.p, &ev.e)) {
+        const auto& p = parser.p;
+        std::string what = std::string("malformed YAML: ") + (p.problem ? p.problem : "syntax error");
+        if (p.context)
+          what += " (" + std::string(p.context) + " at line " + std::to_string(p.context_mark.line + 1) + ", column " +
+                  std::to_string(p.context_mark.column + 1) + ")";
+        diags.error(b.loc_of(p.problem_mark), what);
+        return none;
+      }
+      if (ev.e.type == YAML_STREAM_END_EVENT) break;
+      b.event(ev.e);
+    }
   } catch (const Refused& r) {
     diags.error(b.loc_of(r.mark), r.what);
-  } catch (const YAML::ParserException& e) {
-    diags.error(b.loc_of(e.mark), "malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    diags.error(b.loc_of(e.mark), std::string("malformed YAML: ") + e.what());
+    return none;
   }
-  return none;
+  YNode out = b.take_root();
+  if (out.loc.line == 0) out.loc = {file, 1, 1};
+  return out;
 }
 
 YNode load_yaml_file(const std::string& path, Diagnostics& diags, const Location& from) {

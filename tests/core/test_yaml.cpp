@@ -62,7 +62,7 @@ TEST(Include, ErrorsInTheBasePointAtTheBaseFile) {
   write(dir / "child2.yaml", "include: [base2.yaml]\nduration: 5ms\n");
   auto d = pneuma::testing::check_file((dir / "child2.yaml").string());
   ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(fs::path(d[0].loc.file).filename(), "base2.yaml");
+  EXPECT_EQ(fs::path(d[0].loc.file.str()).filename(), "base2.yaml");
   EXPECT_EQ(d[0].loc.line, 3);
   EXPECT_EQ(d[0].loc.col, 39);
 }

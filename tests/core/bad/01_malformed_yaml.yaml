@@ -1,4 +1,4 @@
-# expect: 6:11: malformed YAML: end of sequence flow not found
+# expect: 6:11: malformed YAML: did not find expected ',' or ']' (while parsing a flow sequence at line 5, column 11)
 tick: 1ms
 blocks:
   src:

@@ -1,6 +1,7 @@
 // Errors a user can act on: FILE:LINE:COL: error: what, where and what is accepted.
 #pragma once
 
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -8,9 +9,36 @@
 
 namespace pneuma {
 
+/// A file name shared by the copies of a Location: every node of a parsed file carries
+/// one (a graph of 100 000 blocks has over a million), and a copy is a pointer, not a
+/// string. Reads as a const std::string&.
+class FileName {
+ public:
+  FileName() = default;
+  FileName(std::string s) : p_(std::make_shared<const std::string>(std::move(s))) {}
+  FileName(const char* s) : FileName(std::string(s)) {}
+  const std::string& str() const { return p_ ? *p_ : none(); }
+  operator const std::string&() const { return str(); }
+  bool empty() const { return str().empty(); }
+  const char* c_str() const { return str().c_str(); }
+  friend bool operator==(const FileName& a, const FileName& b) { return a.str() == b.str(); }
+  friend bool operator==(const FileName& a, const std::string& b) { return a.str() == b; }
+  friend bool operator==(const FileName& a, const char* b) { return a.str() == b; }
+  friend std::string operator+(const FileName& a, const std::string& b) { return a.str() + b; }
+  friend std::string operator+(const std::string& a, const FileName& b) { return a + b.str(); }
+  friend std::ostream& operator<<(std::ostream& os, const FileName& f) { return os << f.str(); }
+
+ private:
+  static const std::string& none() {
+    static const std::string empty;
+    return empty;
+  }
+  std::shared_ptr<const std::string> p_;
+};
+
 /// A place in a graph file; line and column are 1-based (0 = unknown).
 struct Location {
-  std::string file;
+  FileName file;
   int line = 0;
   int col = 0;
 };

@@ -69,7 +69,7 @@ struct GraphSpec {
   RealtimeSpec realtime;
   std::vector<SwapSpec> swaps;
   std::string control_socket;  ///< `control_socket: PATH` (live swaps; --socket overrides)
-  YNode root;  ///< the merged document (for later sections such as swaps)
+  YNode root;  ///< a document that is not a map of graph keys (empty otherwise: the sections are read above)
 };
 
 struct LoadOptions {
