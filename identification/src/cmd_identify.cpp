@@ -1,5 +1,6 @@
 // `pneuma identify`: fit the environment or the Hammerstein model to logs (Ceres) and write
 // the parameter YAML, the JSON summary, the traces and plots. 0 ok, 1 error, 2 usage.
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -63,6 +64,8 @@ int cmd_identify(const Args& args) {
       ("block", po::value<std::string>(), "block the YAML overrides (default servo / imp)")
       ("lever", po::value<double>(), "environment: x is the arc R θ at this R [m]; writes env_position")
       ("axis", po::value<std::string>(), "x | y: joint axis of that arc (default y)")
+      ("min-fit", po::value<double>(), "reject (exit 1, no identified.yaml) a fit below this % on the validation data "
+                                        "(default 50: a residual half the signal's spread)")
       ("no-plots", "skip the SVG plots")("progress", "print a progress line per solver iteration")
       ("quiet", "no progress line");
   po::options_description hidden;
@@ -110,8 +113,20 @@ int cmd_identify(const Args& args) {
     if (vm.count("t")) job.data.time_column = vm["t"].as<std::string>();
     if (vm.count("from")) job.data.t_begin = vm["from"].as<double>();
     if (vm.count("to")) job.data.t_end = vm["to"].as<double>();
-    if (vm.count("resample")) job.data.resample_s = vm["resample"].as<double>();
-    if (vm.count("lowpass")) job.data.lowpass_hz = vm["lowpass"].as<double>();
+    if (vm.count("resample")) {
+      job.data.resample_s = vm["resample"].as<double>();
+      if (!(job.data.resample_s > 0.0 && std::isfinite(job.data.resample_s)))
+        throw po::error("--resample must be a period > 0 s (e.g. 0.001); leave it out to keep the log's own step");
+    }
+    if (vm.count("lowpass")) {
+      job.data.lowpass_hz = vm["lowpass"].as<double>();
+      if (!(job.data.lowpass_hz > 0.0 && std::isfinite(job.data.lowpass_hz)))
+        throw po::error("--lowpass must be a cutoff > 0 Hz; leave it out for no filter");
+    }
+    if (vm.count("min-fit")) {
+      job.min_fit = vm["min-fit"].as<double>();
+      if (!(job.min_fit <= 100.0)) throw po::error("--min-fit is a fit % of at most 100");
+    }
     auto both = [&](auto fn) {
       fn(job.env.control);
       fn(job.ham.control);
@@ -167,11 +182,12 @@ int cmd_identify(const Args& args) {
     std::size_t total = 0;
     for (const auto& f : job.files) {
       const ident::CsvTable table = ident::read_csv(f, ident::needed_columns(job.data));
+      for (const auto& w : table.warnings) std::cerr << w << "\n";
       data.push_back(ident::make_experiment(table, job.data));
       total += data.back().size();
     }
     if (job.progress_auto) job.env.control.progress = job.ham.control.progress = total >= 50000;
-    const ident::FitResult r =
+    ident::FitResult r =
         job.model == "hammerstein"
             ? ident::fit_hammerstein(data, job.ham)
             : ident::fit_environment(data, [&] {
@@ -179,9 +195,15 @@ int cmd_identify(const Args& args) {
                 o.model = job.model == "cubic" ? ident::EnvModel::cubic : ident::EnvModel::linear;
                 return o;
               }());
+    ident::judge_fit(r, job.min_fit);
     std::cout << ident::text_report(r);
     for (const auto& p : ident::write_outputs(job.out_dir, r, job.target, job.files, job.plots))
       std::cout << "wrote " << p << "\n";
+    if (!r.rejected.empty()) {
+      std::cerr << "pneuma identify: error: the fit is rejected: " << r.rejected << "; no identified.yaml was written "
+                << "(the report, summary.json and plots in " << job.out_dir << " say why)\n";
+      return 1;
+    }
     return 0;
   } catch (const ident::InputError& e) {
     const std::string m = e.what();

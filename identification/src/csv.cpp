@@ -1,9 +1,11 @@
 #include "pneuma/ident/csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
+
+#include "pneuma/core/files.hpp"
 
 namespace pneuma::ident {
 
@@ -45,10 +47,21 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
   return columns[i];
 }
 
-CsvTable parse_csv(const std::string& text, const std::string& file, const std::vector<std::string>& needed) {
+CsvTable parse_csv(const std::string& text_in, const std::string& file, const std::vector<std::string>& needed) {
   CsvTable t;
   t.file = file;
-  std::istringstream in(text);
+  std::string_view text = text_in;
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte order mark (spreadsheet exports)
+  // the writer ends every row with a newline: a last line without one was cut short
+  int cut_line = 0;
+  if (!text.empty() && text.back() != '\n') {
+    const std::size_t start = text.rfind('\n');
+    if (start != std::string_view::npos && !trim(text.substr(start + 1)).empty()) {
+      cut_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+      text = text.substr(0, start + 1);
+    }
+  }
+  std::istringstream in{std::string(text)};
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -114,15 +127,25 @@ CsvTable parse_csv(const std::string& text, const std::string& file, const std::
     t.lines.push_back(line_no);
     ++t.n_rows;
   }
+  if (cut_line > 0)
+    t.warnings.push_back(file + ":" + std::to_string(cut_line) +
+                         ": warning: the last row has no newline: it was cut short (a run killed while writing?) "
+                         "and is left out");
+  if (t.n_rows == 0)
+    throw InputError(located(file, header_line, 1,
+                             "no data rows after the header (" + std::to_string(t.names.size()) + " columns)" +
+                                 (cut_line > 0 ? "; the only row was cut short" : "")));
   return t;
 }
 
 CsvTable read_csv(const std::string& path, const std::vector<std::string>& needed) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(located(path, 0, 0, "cannot open the file"));
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_csv(ss.str(), path, needed);
+  std::string text;
+  try {
+    text = read_regular_file(path, kMaxCsvBytes, "CSV file");
+  } catch (const std::exception& e) {
+    throw InputError(located(path, 0, 0, e.what()));
+  }
+  return parse_csv(text, path, needed);
 }
 
 }  // namespace pneuma::ident

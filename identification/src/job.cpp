@@ -5,7 +5,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "pneuma/core/files.hpp"
 #include "pneuma/core/units.hpp"
+#include "pneuma/core/yaml_tree.hpp"
 
 namespace pneuma::ident {
 
@@ -83,11 +85,13 @@ void read_job_file(const std::string& path, Job& job) {
   Reader rd{path};
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(located(path, 0, 0, "cannot open the job file"));
+    // a regular file of bounded size (never a FIFO or /dev/zero); yaml-cpp's nodes share
+    // an alias's target, and the reader walks only the keys it knows, so aliases cost nothing
+    root = YAML::Load(read_regular_file(path, kMaxYamlBytes, "job file"));
   } catch (const YAML::Exception& e) {
     throw InputError(located(path, e.mark.line + 1, e.mark.column + 1, e.msg));
+  } catch (const std::runtime_error& e) {
+    throw InputError(located(path, 0, 0, e.what()));
   }
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   auto rel = [&](const std::string& f) {
@@ -125,8 +129,16 @@ void read_job_file(const std::string& path, Job& job) {
       }
     } else if (k == "from") job.data.t_begin = rd.real(v, k);
     else if (k == "to") job.data.t_end = rd.real(v, k);
-    else if (k == "resample") job.data.resample_s = rd.real(v, k);
-    else if (k == "lowpass") job.data.lowpass_hz = rd.real(v, k);
+    else if (k == "resample") {
+      job.data.resample_s = rd.real(v, k);
+      if (!(job.data.resample_s > 0.0)) rd.fail(v, "'resample' must be a period > 0 s (e.g. 0.001); leave it out to keep the log's own step");
+    } else if (k == "lowpass") {
+      job.data.lowpass_hz = rd.real(v, k);
+      if (!(job.data.lowpass_hz > 0.0)) rd.fail(v, "'lowpass' must be a cutoff > 0 Hz; leave it out for no filter");
+    } else if (k == "min_fit") {
+      job.min_fit = rd.real(v, k);
+      if (!(job.min_fit <= 100.0)) rd.fail(v, "'min_fit' is a fit % of at most 100");
+    }
     else if (k == "validation") job.env.control.validation = job.ham.control.validation = rd.real(v, k);
     else if (k == "knots") job.env.stiffness_knots = rd.integer(v, k);
     else if (k == "bilateral") job.env.unilateral = !rd.flag(v, k);
@@ -156,7 +168,7 @@ void read_job_file(const std::string& path, Job& job) {
       rd.fail(key, "unknown key '" + k +
                        "' (accepted: model, files, columns, from, to, resample, lowpass, validation, knots, bilateral, "
                        "sg_window, contact_threshold, fix, init, loss, loss_scale, max_iterations, normalise, "
-                       "length_unit, segment, continuity, out, block, lever, axis, plots, progress)");
+                       "length_unit, segment, continuity, out, block, lever, axis, plots, progress, min_fit)");
   }
 }
 

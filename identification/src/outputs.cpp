@@ -125,7 +125,8 @@ std::string summary_json(const FitResult& r, const std::vector<std::string>& fil
         << ", \"paper_unit\": " << jstr(p.alt_unit);
     o << "}" << (i + 1 < r.params.size() ? "," : "") << "\n";
   }
-  o << "  ],\n  \"covariance_ok\": " << (r.covariance_ok ? "true" : "false") << ",\n";
+  o << "  ],\n  \"accepted\": " << (r.rejected.empty() ? "true" : "false") << ", \"rejected\": " << jstr(r.rejected)
+    << ",\n  \"covariance_ok\": " << (r.covariance_ok ? "true" : "false") << ",\n";
   o << "  \"fit_percent\": {\"estimation\": " << g(r.fit_estimation, 6) << ", \"validation\": " << g(r.fit_validation, 6)
     << "},\n  \"samples\": {\"estimation\": " << r.n_estimation << ", \"validation\": " << r.n_validation << "},\n";
   o << "  \"residual_std\": " << g(r.residual_std, 6) << ",\n  \"whiteness\": {\"band99\": " << g(r.whiteness.band, 6)
@@ -168,7 +169,19 @@ std::vector<std::string> write_outputs(const std::string& dir, const FitResult& 
     if (!f) throw InputError(located(path, 0, 0, "cannot write the file"));
     written.push_back(path);
   };
-  put(yaml_name, parameters_yaml(r, t, files));
+  const std::string yaml_path = (std::filesystem::path(dir) / yaml_name).string();
+  if (r.rejected.empty()) {
+    put(yaml_name, parameters_yaml(r, t, files));
+  } else {
+    // a rejected fit gives no includable file, and an earlier one of ours beside this
+    // summary would pass for it
+    std::ifstream old(yaml_path);
+    std::string first;
+    if (old && std::getline(old, first) && first.rfind("# Written by `pneuma identify`", 0) == 0) {
+      old.close();
+      std::filesystem::remove(yaml_path, ec);
+    }
+  }
   put("summary.json", summary_json(r, files));
   put("fit.csv", traces_csv(r));
   if (!plots) return written;

@@ -107,9 +107,12 @@ SolveStats solve_and_report(ceres::Problem& problem, std::vector<Block*>& blocks
   copt.apply_loss_function = true;
   copt.num_threads = 1;
   ceres::Covariance cov(copt);
-  st.covariance_ok = !pairs.empty() && cov.Compute(pairs, &problem);
+  // after a failed solve (the residuals could not be evaluated) the Jacobian Ceres would
+  // take the covariance from cannot be evaluated either: computing it crashed
+  const bool solved = st.summary.termination_type != ceres::FAILURE && std::isfinite(st.summary.final_cost);
+  st.covariance_ok = solved && !pairs.empty() && cov.Compute(pairs, &problem);
   r.covariance_ok = st.covariance_ok;
-  if (!st.covariance_ok && !pairs.empty())
+  if (!st.covariance_ok && !pairs.empty() && solved)
     r.warnings.push_back("the covariance could not be computed (the Jacobian is rank deficient): some parameters are "
                          "not identifiable from these data; fix one (e.g. --fix NAME=VALUE) or excite more");
 

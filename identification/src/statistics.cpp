@@ -3,6 +3,8 @@
 #include "pneuma/ident/result.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace pneuma::ident {
 
@@ -55,6 +57,37 @@ void set_fit_quality(FitResult& r, std::span<const double> y_est, std::span<cons
   r.n_validation = y_val.size();
   r.residual_std = rms(residual);
   r.whiteness = residual_whiteness(residual, acf_lags);
+}
+
+void judge_fit(FitResult& r, double min_fit) {
+  r.rejected.clear();
+  if (r.termination == "FAILURE") {
+    r.rejected = "the solver failed";
+    for (const auto& w : r.warnings)
+      if (w.rfind("the solver failed", 0) == 0) r.rejected = w;
+    while (!r.rejected.empty() && (r.rejected.back() == '.' || r.rejected.back() == ' ')) r.rejected.pop_back();
+    return;
+  }
+  for (const auto& p : r.params)
+    if (!std::isfinite(p.value)) {
+      r.rejected = "parameter " + p.name + " is not finite";
+      return;
+    }
+  if (!std::isfinite(r.final_cost)) {
+    r.rejected = "the model's output is not finite at the solution (it diverges from the data: check the initial values)";
+    return;
+  }
+  const bool validated = std::isfinite(r.fit_validation) && r.n_validation > 0;
+  const double fit = validated ? r.fit_validation : r.fit_estimation;
+  const std::string on = validated ? "validation" : "estimation";
+  char buf[160];
+  if (!std::isfinite(fit)) {
+    r.rejected = "the fit on the " + on + " data is undefined (the measured signal does not vary: no excitation)";
+  } else if (fit < min_fit) {
+    std::snprintf(buf, sizeof buf, "the fit on the %s data is %.4g %%, below the minimum of %.4g %% (--min-fit)",
+                  on.c_str(), fit, min_fit);
+    r.rejected = buf;
+  }
 }
 
 }  // namespace pneuma::ident

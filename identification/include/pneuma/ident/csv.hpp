@@ -3,9 +3,14 @@
 // header row of names and numeric rows reads the same way.
 // Errors are InputError with the message `FILE:LINE:COL: error: ...`, LINE the CSV row
 // (1 = header), COL the field (1-based); a number that does not parse, a NaN or an
-// infinity, a row with the wrong number of fields and a duplicate column name are errors.
+// infinity, a row with the wrong number of fields, a duplicate column name and a file
+// with no data rows are errors. A UTF-8 byte order mark is skipped. A last row without
+// its newline is a row cut short (a run that was killed while writing): it is left out
+// with a warning, never read as numbers that may have lost digits. Only regular files
+// of at most kMaxCsvBytes are read.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -22,8 +27,11 @@ class InputError : public std::runtime_error {
 /// "file:line:col: error: what" (line/col 0 = left out).
 std::string located(const std::string& file, int line, int col, const std::string& what);
 
+inline constexpr std::uint64_t kMaxCsvBytes = 4ull << 30;  ///< 4 GiB
+
 struct CsvTable {
   std::string file;
+  std::vector<std::string> warnings;         ///< "FILE:LINE: warning: ..." (a cut last row)
   std::vector<std::string> names;           ///< header fields, in file order
   std::vector<std::vector<double>> columns;  ///< columns[c][row] (empty when not asked for)
   std::vector<int> lines;                    ///< file line of each row

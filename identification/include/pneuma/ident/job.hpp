@@ -10,6 +10,7 @@
 //   fix: {M_e: 0}   init: {K_e: 1e4}   loss: none   loss_scale: 1   max_iterations: 100
 //   normalise: alpha2 | mass   length_unit: mm   segment: 2000   continuity: 10
 //   out: DIR   block: servo   lever: 0.1   axis: y   plots: true   progress: false
+//   min_fit: 50                      # % below which the fit is rejected (exit 1, no YAML)
 // Errors: FILE:LINE:COL: error: ... for unknown keys, duplicates and wrong types.
 #pragma once
 
@@ -33,6 +34,7 @@ struct Job {
   YamlTarget target;
   bool plots = true;
   bool progress_auto = true;  ///< progress line when the record is long (≥ 50 000 samples)
+  double min_fit = kDefaultMinFit;  ///< % (judge_fit)
 };
 
 /// Reads a job file into `job` (fields it names replace the defaults).

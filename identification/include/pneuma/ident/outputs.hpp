@@ -33,7 +33,10 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
                      const std::vector<Series>& series, const std::vector<double>& hlines = {});
 
 /// Writes identified.yaml, summary.json, fit.csv and (plots) fit.svg, residuals.svg,
-/// static.svg, acf.svg into dir (created). Returns the paths written.
+/// static.svg, acf.svg into dir (created). Returns the paths written. A rejected fit
+/// (r.rejected) writes no identified.yaml, and removes one that an earlier run of
+/// `pneuma identify` left in dir, so that no graph includes parameters the summary beside
+/// them disowns.
 std::vector<std::string> write_outputs(const std::string& dir, const FitResult& r, const YamlTarget& t,
                                        const std::vector<std::string>& files, bool plots,
                                        const std::string& yaml_name = "identified.yaml");

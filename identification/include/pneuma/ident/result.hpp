@@ -50,9 +50,22 @@ struct FitResult {
   std::vector<std::pair<double, double>> static_curve;  ///< (input, static output)
   std::string static_x, static_y;                       ///< axis labels
   std::vector<std::pair<std::string, double>> extra;    ///< model-specific numbers for the JSON
+  std::string rejected;  ///< why the fit is unfit for use (judge_fit); "" = accepted
 
   const Parameter& param(const std::string& name) const;
 };
+
+/// The default of `--min-fit` [%]: a fit below it leaves more than a quarter of the
+/// measured signal's variance unexplained (fit = 100 (1 − ‖y − ŷ‖/‖y − ȳ‖), so 50 % is a
+/// residual half the signal's spread, R² = 0.75). A model that poor is no model of the
+/// contact to tune a controller with; the fits of excited logs reach 90 % and more, an
+/// unexcited record (the force never moves) lands far below zero.
+inline constexpr double kDefaultMinFit = 50.0;
+
+/// Sets r.rejected when the fit must not be used: the solver failed, a parameter is not
+/// finite, or the fit % (on the validation data when there are any, else on the
+/// estimation data) is undefined or below `min_fit_percent`.
+void judge_fit(FitResult& r, double min_fit_percent);
 
 /// Fills the fit-quality fields of `r`: fit % on estimation (y_est vs m_est) and
 /// validation (y_val vs m_val, NaN when empty), sample counts, the residual's RMS and
