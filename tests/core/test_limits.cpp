@@ -18,12 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pneuma_limits_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return pneuma::testing::scratch_dir("limits_" + name); }
 
 // Nine levels of nine aliases each: 9^9 = 387 million scalars once expanded (489 bytes).
 std::string alias_bomb() {
@@ -50,7 +45,7 @@ Measured run_limited(const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid == 0) {
     rlimit as{1ul << 30, 1ul << 30}, cpu{10, 10};
-    setrlimit(RLIMIT_AS, &as);
+    if (!pneuma::testing::kSanitized) setrlimit(RLIMIT_AS, &as);
     setrlimit(RLIMIT_CPU, &cpu);
     std::string exe = pneuma::testing::pneuma_exe();
     std::vector<std::string> all{exe};
@@ -84,7 +79,7 @@ TEST(Limits, AliasBombIsRefusedWithinOneSecondAndOneHundredMegabytes) {
   EXPECT_NE(m.out.find((d / "bomb.yaml").string() + ":"), std::string::npos) << m.out;
   EXPECT_NE(m.out.find("error: aliases expand to more than 250,000 YAML nodes"), std::string::npos) << m.out;
   EXPECT_LT(m.cpu_s, 1.0);
-  EXPECT_LT(m.max_rss_kb, 100 * 1024);
+  if (!pneuma::testing::kSanitized) EXPECT_LT(m.max_rss_kb, 100 * 1024);
 }
 
 TEST(Limits, AnAliasInsideItsOwnAnchorIsRefused) {
@@ -138,7 +133,7 @@ TEST(Limits, DevZeroAsAGraphOrAnIncludeIsRefusedAtOnce) {
               std::string::npos)
         << m.out;
     EXPECT_LT(m.cpu_s, 1.0);
-    EXPECT_LT(m.max_rss_kb, 100 * 1024);
+    if (!pneuma::testing::kSanitized) EXPECT_LT(m.max_rss_kb, 100 * 1024);
   }
 }
 
@@ -147,14 +142,8 @@ TEST(Limits, AFifoOrADirectoryAsAnIncludeIsAnErrorNotAHangOrNothing) {
   ASSERT_EQ(mkfifo((d / "pipe.yaml").c_str(), 0600), 0);
   fs::create_directories(d / "dir.yaml");
   std::ofstream(d / "g.yaml") << "include: [pipe.yaml, dir.yaml]\ntick: 1ms\nblocks: {}\n";
-  // under `timeout`: a reader that waits for a writer would hang here, not fail
-  std::string out;
-  FILE* p = popen(("timeout 10 " + pneuma::testing::pneuma_exe() + " check " + (d / "g.yaml").string() + " 2>&1").c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int st = pclose(p);
-  const pneuma::testing::CliResult r{WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+  // limited: a reader that waits for a writer would hang here, not fail
+  const auto r = pneuma::testing::pneuma_cmd_limited("check " + (d / "g.yaml").string(), 10);
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find((d / "g.yaml").string() + ":1:11: error: graph file '" + (d / "pipe.yaml").string() +
                        "' is a FIFO, not a regular file"),
@@ -176,7 +165,7 @@ TEST(Limits, AFileLargerThanTheLimitIsRefusedUnread) {
   const Measured m = run_limited({"check", (d / "huge.yaml").string()});
   EXPECT_EQ(m.code, 1) << m.out;
   EXPECT_NE(m.out.find("is larger than the limit of 32 MiB"), std::string::npos) << m.out;
-  EXPECT_LT(m.max_rss_kb, 100 * 1024);
+  if (!pneuma::testing::kSanitized) EXPECT_LT(m.max_rss_kb, 100 * 1024);
 }
 
 }  // namespace

@@ -19,12 +19,7 @@ using pneuma::testing::pneuma_cmd;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pneuma_outputs_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return pneuma::testing::scratch_dir("outputs_" + name); }
 
 const char* kGraph = "tick: 1ms\nduration: 50ms\nblocks:\n  w: {type: basic.sine, params: {frequency: 1Hz}}\n";
 

@@ -28,12 +28,7 @@ namespace {
 const std::string kDir = PNEUMA_TEST_PLUGIN_DIR;
 constexpr uid_t kNobody = 65534;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pneuma_trust_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return pneuma::testing::scratch_dir("trust_" + name); }
 
 std::string graph_text() {
   return "tick: 1ms\nplugin_paths: [" + kDir + "]\nblocks:\n  s: {type: basic.step}\n  c: {type: test.counted, inputs: {u: s.y}}\n";
@@ -56,7 +51,7 @@ TEST(Trust, ASwapCopyNeverFollowsAPlantedLink) {
   else unsetenv("TMPDIR");
   ASSERT_NE(plan, nullptr) << d.str();
   EXPECT_NE(plan->library->path().find(tmp.string() + "/pneuma-swap-"), std::string::npos) << plan->library->path();
-  EXPECT_EQ(file_text((tmp / "victim").string()), "precious\n");
+  EXPECT_TRUE(file_text((tmp / "victim").string()) == "precious\n") << "the planted link's target was overwritten";
   // the private copy and its folder are gone once the library is mapped
   int left = 0;
   for (const auto& e : fs::directory_iterator(tmp)) left += e.path().filename().string().rfind("pneuma-swap-", 0) == 0;

@@ -22,12 +22,7 @@ using pneuma::testing::pneuma_cmd;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pneuma_identh_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return pneuma::testing::scratch_dir("identh_" + name); }
 
 // A contact that is never excited: the position sits still (a 2 µm encoder noise), the
 // force is 20 N plus sensor noise. No stiffness can be told from it.
@@ -122,13 +117,13 @@ TEST(IdentHarden, ByteOrderMarkHeaderOnlyAndNonFiles) {
   EXPECT_EQ(header.code, 1) << header.out;
   EXPECT_NE(header.out.find("header.csv:1:1: error: no data rows after the header (3 columns)"), std::string::npos)
       << header.out;
-  const auto zero = pneuma_cmd("identify hammerstein /dev/zero --out " + (d / "o").string());
+  const auto zero = pneuma::testing::pneuma_cmd_limited("identify hammerstein /dev/zero --out " + (d / "o").string());
   EXPECT_EQ(zero.code, 1) << zero.out;
   EXPECT_NE(zero.out.find("/dev/zero: error: CSV file '/dev/zero' is a character device, not a regular file"),
             std::string::npos)
       << zero.out;
   ASSERT_EQ(mkfifo((d / "pipe.csv").c_str(), 0600), 0);
-  const auto fifo = pneuma_cmd("identify hammerstein " + (d / "pipe.csv").string() + " --out " + (d / "o").string());
+  const auto fifo = pneuma::testing::pneuma_cmd_limited("identify hammerstein " + (d / "pipe.csv").string() + " --out " + (d / "o").string());
   EXPECT_EQ(fifo.code, 1) << fifo.out;
   EXPECT_NE(fifo.out.find("is a FIFO, not a regular file"), std::string::npos) << fifo.out;
 }

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <chrono>
@@ -76,6 +77,10 @@ Run run_file(const std::string& path, double seconds, LoadOptions o) {
   return run_graph(*g, seconds);
 }
 
+CliResult pneuma_cmd(const std::string& args, const std::string& prefix);
+
+CliResult pneuma_cmd(const std::string& args) { return pneuma_cmd(args, ""); }
+
 std::string pneuma_exe() {
   const char* e = std::getenv("PNEUMA_TEST_EXE");
   return e && *e ? std::string(e) : std::string(PNEUMA_BINARY_DIR) + "/bin/pneuma";
@@ -122,6 +127,13 @@ std::string file_text(const std::string& path) {
   return s.str();
 }
 
+std::filesystem::path scratch_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("pneuma_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 std::string gain_chain_yaml(int n) {
   std::string y = "tick: 1ms\nblocks:\n  src: {type: basic.constant, params: {value: [1.5]}}\n";
   for (int i = 0; i < n; ++i)
@@ -130,8 +142,13 @@ std::string gain_chain_yaml(int n) {
   return y;
 }
 
-CliResult pneuma_cmd(const std::string& args) {
-  const std::string cmd = pneuma_exe() + " " + args + " 2>&1";
+CliResult pneuma_cmd_limited(const std::string& args, int timeout_s, int max_mb) {
+  const std::string limit = kSanitized ? "" : "ulimit -v " + std::to_string(max_mb * 1024) + "; ";
+  return pneuma_cmd(args, limit + "exec timeout -s KILL " + std::to_string(timeout_s) + " ");
+}
+
+CliResult pneuma_cmd(const std::string& args, const std::string& prefix) {
+  const std::string cmd = prefix + pneuma_exe() + " " + args + " 2>&1";
   CliResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;

@@ -2,6 +2,7 @@
 // signals back as columns.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -12,6 +13,14 @@
 #include "pneuma/core/runner.hpp"
 
 namespace pneuma::testing {
+
+/// Built with AddressSanitizer (the asan preset): its shadow memory needs an address
+/// space no limit allows, and it multiplies memory use; tests skip memory bounds then.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
 
 struct Run {
   std::vector<double> t;
@@ -41,6 +50,9 @@ struct CliResult {
   std::string out;
 };
 CliResult pneuma_cmd(const std::string& args);
+/// The same under `timeout` and a limit on the address space: a case that would hang or
+/// grow without end fails the test instead of taking the machine.
+CliResult pneuma_cmd_limited(const std::string& args, int timeout_s = 20, int max_mb = 2048);
 
 /// The pneuma executable the CLI tests run: $PNEUMA_TEST_EXE when set (to try the tests
 /// on another build, e.g. main's), else this build's bin/pneuma.
@@ -54,6 +66,9 @@ int wait_pneuma(int pid, double timeout_s);
 
 /// The whole of a file ("" when it cannot be read).
 std::string file_text(const std::string& path);
+
+/// A fresh empty folder TMPDIR/pneuma_NAME_PID (removed first if it exists).
+std::filesystem::path scratch_dir(const std::string& name);
 
 /// A graph of a basic.constant feeding a chain of n basic.gain blocks.
 std::string gain_chain_yaml(int n);
