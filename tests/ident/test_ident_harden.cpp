@@ -100,10 +100,10 @@ TEST(IdentHarden, OptionsThatWouldBeIgnoredAreRefused) {
     const auto r = pneuma_cmd("identify linear " + log + " --x enc.x --f ft.force " + bad + " --out " + (d / "o").string());
     EXPECT_EQ(r.code, 2) << bad << "\n" << r.out;
   }
-  std::ofstream(d / "job.yaml") << "model: linear\nfiles: [flat.csv]\ncolumns: {x: enc.x, f: ft.force}\nresample: 0\n";
+  std::ofstream(d / "job.yaml") << "model: linear\nfiles: [flat.csv]\ncolumns: {x: enc.x, f: ft.force}\nout: out\nresample: 0\n";
   const auto job = pneuma_cmd("identify --job " + (d / "job.yaml").string());
   EXPECT_EQ(job.code, 1) << job.out;
-  EXPECT_NE(job.out.find("job.yaml:4:11: error: 'resample' must be a period > 0 s"), std::string::npos) << job.out;
+  EXPECT_NE(job.out.find("job.yaml:5:11: error: 'resample' must be a period > 0 s"), std::string::npos) << job.out;
 }
 
 TEST(IdentHarden, ByteOrderMarkHeaderOnlyAndNonFiles) {

@@ -162,7 +162,8 @@ TEST(Swap, FailedPrepareLeavesTheRunningBlock) {
   g->tick();
   Diagnostics d;
   EXPECT_FALSE(g->prepare_swap("s", "", YNode{}, "/nonexistent/pneuma_swapver.so", {}, d));
-  EXPECT_NE(d.str().find("does not exist"), std::string::npos) << d.str();
+  EXPECT_NE(d.str().find("cannot read library file '/nonexistent/pneuma_swapver.so': No such file or directory"), std::string::npos)
+      << d.str();
   EXPECT_FALSE(g->prepare_swap("s", "swapver.nosuch", YNode{}, "", {}, d));
   EXPECT_NE(d.str().find("has no type 'nosuch'"), std::string::npos) << d.str();
   g->tick();
