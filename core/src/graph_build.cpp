@@ -76,7 +76,7 @@ class GraphBuilder {
     const auto& spec = g_.spec_;
     g_.tick_ns_ = spec.tick_ns;
     g_.blocks_.reserve(spec.blocks.size());
-    for (const auto& bs : spec.blocks) instantiate(bs, loader);
+    for (auto& bs : g_.spec_.blocks) instantiate(bs, loader);
     for (std::size_t b = 0; b < g_.blocks_.size(); ++b) g_.index_.emplace(g_.blocks_[b].name, b);
     if (!allocate()) return false;
     for (std::size_t b = 0; b < g_.blocks_.size(); ++b) wire(b, spec.blocks[b]);
@@ -106,9 +106,10 @@ class GraphBuilder {
   }
 
  private:
-  void instantiate(const BlockSpec& bs, PluginLoader& loader) {
+  // The block's params move from the spec to the instance (kept there for same-type swaps).
+  void instantiate(BlockSpec& bs, PluginLoader& loader) {
     BlockInstance inst;
-    inst.param_values = bs.params;
+    inst.param_values = std::move(bs.params);
     inst.name = bs.name;
     inst.type = bs.type;
     inst.loc = bs.loc;
@@ -141,7 +142,7 @@ class GraphBuilder {
       }
       if (inst.library && bt == nullptr) unknown_type(bs, loader, "");
     }
-    if (bt != nullptr) detail::configure_instance(inst, *bt, bs.params, d_, g_.spec_.seed, tick, &g_.fault_);
+    if (bt != nullptr) detail::configure_instance(inst, *bt, inst.param_values, d_, g_.spec_.seed, tick, &g_.fault_);
     g_.blocks_.push_back(std::move(inst));
   }
 

@@ -21,7 +21,7 @@ struct BlockSpec {
   Location period_loc;
   std::int64_t offset_ns = 0;
   Location offset_loc;
-  YNode params;  ///< map or null
+  YNode params;  ///< map or null (moved to BlockInstance::param_values when the graph is built)
   YNode inputs;  ///< map or null
 };
 
