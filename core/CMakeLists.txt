@@ -19,6 +19,7 @@ target_compile_definitions(pneuma_api INTERFACE PNEUMA_API_DIGEST="${api_digest}
 # pneuma_core: graph loading, validation, scheduling, plugins, logging, running.
 add_library(pneuma_core STATIC
   src/diagnostics.cpp
+  src/files.cpp
   src/yaml_tree.cpp
   src/units.cpp
   src/graph_spec.cpp
@@ -27,13 +28,20 @@ add_library(pneuma_core STATIC
   src/graph_build.cpp
   src/graph.cpp
   src/plugin_loader.cpp
+  src/elf_exports.cpp
   src/logger.cpp
   src/runner.cpp
   src/realtime.cpp
   src/describe.cpp
   src/swap.cpp
   src/control_server.cpp
+  src/control_client.cpp
 )
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_compile_definitions(pneuma_core PUBLIC BOOST_DLL_USE_STD_FS)
-target_link_libraries(pneuma_core PUBLIC pneuma_api yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+# libyaml (the C parser) reads graph files: yaml-cpp's scanner alone took over a second for
+# 100 000 blocks. yaml-cpp stays public for the code that reads other YAML (job files).
+find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)
+find_library(LIBYAML_LIBRARY yaml REQUIRED)
+target_include_directories(pneuma_core PRIVATE ${LIBYAML_INCLUDE_DIR})
+target_link_libraries(pneuma_core PUBLIC pneuma_api yaml-cpp Threads::Threads ${CMAKE_DL_LIBS} PRIVATE ${LIBYAML_LIBRARY})

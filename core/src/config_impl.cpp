@@ -2,7 +2,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 
 #include "pneuma/core/units.hpp"
 #include "pneuma/plugin.hpp"
@@ -13,10 +13,9 @@ namespace {
 
 std::string num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
+  char b[32];
+  std::snprintf(b, sizeof b, "%.12g", v);  // as an ostream with precision 12, without building one per parameter
+  return b;
 }
 
 std::string range_str(double lo, double hi) {
@@ -92,7 +91,11 @@ double ConfigImpl::real(std::string_view name, const Real& spec) {
     bad(*v, name, why + ", got '" + v->scalar + "'");
     return fallback;
   }
-  if (std::isnan(*x) || *x < spec.min || *x > spec.max) {
+  if (!std::isfinite(*x)) {
+    bad(*v, name, "value " + v->scalar + " is not a finite number" + (spec.unit.empty() ? "" : " in " + spec.unit));
+    return fallback;
+  }
+  if (*x < spec.min || *x > spec.max) {
     bad(*v, name, "value " + v->scalar + " is out of range " + range_str(spec.min, spec.max) +
                       (spec.unit.empty() ? "" : " " + spec.unit));
     return fallback;
@@ -190,7 +193,11 @@ std::vector<double> ConfigImpl::reals(std::string_view name, const Reals& spec) 
       bad(e, name, (why.empty() ? std::string("expected a number") : why) + ", got '" + e.scalar + "'");
       return fallback;
     }
-    if (std::isnan(*x) || *x < spec.min || *x > spec.max) {
+    if (!std::isfinite(*x)) {
+      bad(e, name, "element " + e.scalar + " is not a finite number");
+      return fallback;
+    }
+    if (*x < spec.min || *x > spec.max) {
       bad(e, name, "element " + e.scalar + " is out of range " + range_str(spec.min, spec.max));
       return fallback;
     }
@@ -246,10 +253,10 @@ void ConfigImpl::declare_output(std::string_view name, Kind kind, const OutputDo
 
 void ConfigImpl::finish() {
   if (params_.is_map() && !describing_) {
-    std::vector<std::string> known;
-    for (const auto& p : inst_.params) known.push_back(p.name);
     for (const auto& [k, v] : params_.map)
       if (!consumed_.contains(k.scalar)) {
+        std::vector<std::string> known;
+        for (const auto& p : inst_.params) known.push_back(p.name);
         diags_.error(k.loc, "block '" + inst_.name + "' (" + inst_.type + ") has no parameter '" + k.scalar + "'" +
                                 (known.empty() ? "; it takes none" : "; parameters: " + list_str(known)));
         failed_ = true;

@@ -1,7 +1,9 @@
 // Graph::build: instantiate, configure, bind, wire and schedule.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <set>
+#include <unordered_map>
 
 #include "config_impl.hpp"
 #include "pneuma/core/graph.hpp"
@@ -73,7 +75,9 @@ class GraphBuilder {
   bool run(PluginLoader& loader) {
     const auto& spec = g_.spec_;
     g_.tick_ns_ = spec.tick_ns;
-    for (const auto& bs : spec.blocks) instantiate(bs, loader);
+    g_.blocks_.reserve(spec.blocks.size());
+    for (auto& bs : g_.spec_.blocks) instantiate(bs, loader);
+    for (std::size_t b = 0; b < g_.blocks_.size(); ++b) g_.index_.emplace(g_.blocks_[b].name, b);
     if (!allocate()) return false;
     for (std::size_t b = 0; b < g_.blocks_.size(); ++b) wire(b, spec.blocks[b]);
     if (!d_.empty()) return false;
@@ -102,9 +106,10 @@ class GraphBuilder {
   }
 
  private:
-  void instantiate(const BlockSpec& bs, PluginLoader& loader) {
+  // The block's params move from the spec to the instance (kept there for same-type swaps).
+  void instantiate(BlockSpec& bs, PluginLoader& loader) {
     BlockInstance inst;
-    inst.param_values = bs.params;
+    inst.param_values = std::move(bs.params);
     inst.name = bs.name;
     inst.type = bs.type;
     inst.loc = bs.loc;
@@ -137,18 +142,20 @@ class GraphBuilder {
       }
       if (inst.library && bt == nullptr) unknown_type(bs, loader, "");
     }
-    if (bt != nullptr) detail::configure_instance(inst, *bt, bs.params, d_, g_.spec_.seed, tick, &g_.fault_);
+    if (bt != nullptr) detail::configure_instance(inst, *bt, inst.param_values, d_, g_.spec_.seed, tick, &g_.fault_);
     g_.blocks_.push_back(std::move(inst));
   }
 
   void unknown_type(const BlockSpec& bs, PluginLoader& loader, const std::string& cause) {
-    std::vector<std::string> known;
-    for (PluginLibrary* lib : loader.load_all())
-      for (const auto& t : lib->types()) known.push_back(lib->name() + "." + t.name);
-    std::sort(known.begin(), known.end());
+    if (known_types_.empty()) {  // once: a graph of many unknown types must not rescan the folders per block
+      std::vector<std::string> known;
+      for (PluginLibrary* lib : loader.load_all())
+        for (const auto& t : lib->types()) known.push_back(lib->name() + "." + t.name);
+      std::sort(known.begin(), known.end());
+      known_types_ = known.empty() ? "none found" : join(known);
+    }
     d_.error(bs.type_loc, "block '" + bs.name + "': unknown block type '" + bs.type + "'" +
-                              (cause.empty() ? "" : " (" + cause + ")") + "; known types: " +
-                              (known.empty() ? "none found" : join(known)));
+                              (cause.empty() ? "" : " (" + cause + ")") + "; known types: " + known_types_);
   }
 
   // Sizes the arenas: every output, then a spare pool for the outputs of blocks swapped
@@ -221,6 +228,10 @@ class GraphBuilder {
       if (in.type.kind == Kind::real) {
         std::string why;
         auto x = ok ? convert_to(s, in.unit, why) : std::nullopt;
+        if (x && !std::isfinite(*x)) {  // it would fault at t = 0
+          d_.error(elems[i]->loc, who + " (" + to_string(in.type) + "): '" + s + "' is not a finite number");
+          return false;
+        }
         ok = x.has_value();
         if (ok) g_.reals_[slot + i] = *x;
       } else if (in.type.kind == Kind::integer) {
@@ -250,24 +261,25 @@ class GraphBuilder {
     std::set<std::string> known;
     for (auto& in : inst.inputs) {
       known.insert(in.name);
-      const std::string who = "block '" + inst.name + "': input '" + in.name + "'";
+      auto who = [&] { return "block '" + inst.name + "': input '" + in.name + "'"; };  // for errors only
       const YNode* v = bs.inputs.is_map() ? bs.inputs.find(in.name) : nullptr;
       if (v == nullptr) {
         d_.error(bs.inputs.is_map() ? bs.inputs.loc : inst.loc,
-                 who + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
+                 who() + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
                      ") is not connected; add 'inputs: {" + in.name + ": BLOCK.PORT}'");
         continue;
       }
       in.loc = v->loc;
       auto ref = v->is_scalar() ? parse_source(v->scalar) : std::nullopt;
       if (!ref) {
-        constant(in, *v, who);
+        constant(in, *v, who());
         continue;
       }
       in.source = v->scalar;
-      auto src = std::find_if(g_.blocks_.begin(), g_.blocks_.end(), [&](const auto& x) { return x.name == ref->block; });
+      const auto found = g_.index_.find(ref->block);
+      const auto src = found == g_.index_.end() ? g_.blocks_.end() : g_.blocks_.begin() + static_cast<std::ptrdiff_t>(found->second);
       if (src == g_.blocks_.end()) {
-        d_.error(v->loc, who + ": no block named '" + ref->block + "'");
+        d_.error(v->loc, who() + ": no block named '" + ref->block + "'");
         continue;
       }
       if (!src->block) continue;  // its own error was reported
@@ -275,7 +287,7 @@ class GraphBuilder {
       if (port == src->outputs.end()) {
         std::vector<std::string> outs;
         for (const auto& o : src->outputs) outs.push_back(o.name + " (" + to_string(o.type) + ")");
-        d_.error(v->loc, who + ": block '" + src->name + "' (" + src->type + ") has no output '" + ref->port +
+        d_.error(v->loc, who() + ": block '" + src->name + "' (" + src->type + ") has no output '" + ref->port +
                              "'; outputs: " + (outs.empty() ? "none" : join(outs)));
         continue;
       }
@@ -283,7 +295,7 @@ class GraphBuilder {
       std::size_t slot = port->slot;
       if (ref->elem >= 0) {
         if (ref->elem >= static_cast<int>(st.size)) {
-          d_.error(v->loc, who + ": index " + std::to_string(ref->elem) + " is out of range for '" + src->name + "." +
+          d_.error(v->loc, who() + ": index " + std::to_string(ref->elem) + " is out of range for '" + src->name + "." +
                                port->name + "' (" + to_string(st) + ")");
           continue;
         }
@@ -291,7 +303,7 @@ class GraphBuilder {
         st.size = 1;
       }
       if (!(st == in.type)) {
-        d_.error(v->loc, "type mismatch: " + who + " is " + to_string(in.type) + " but '" + v->scalar + "' is " +
+        d_.error(v->loc, "type mismatch: " + who() + " is " + to_string(in.type) + " but '" + v->scalar + "' is " +
                              to_string(st) + (st.kind == in.type.kind && ref->elem < 0 && st.size > 1 && in.type.size == 1
                                                   ? "; select an element with " + v->scalar + "[i]"
                                                   : ""));
@@ -315,6 +327,7 @@ class GraphBuilder {
   Graph& g_;
   Diagnostics& d_;
   std::size_t next_const_[3] = {0, 0, 0};
+  std::string known_types_;
 };
 
 std::unique_ptr<Graph> Graph::build(GraphSpec spec, Diagnostics& diags) {

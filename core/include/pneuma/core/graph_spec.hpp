@@ -21,7 +21,7 @@ struct BlockSpec {
   Location period_loc;
   std::int64_t offset_ns = 0;
   Location offset_loc;
-  YNode params;  ///< map or null
+  YNode params;  ///< map or null (moved to BlockInstance::param_values when the graph is built)
   YNode inputs;  ///< map or null
 };
 
@@ -56,6 +56,7 @@ struct SwapSpec {
 struct GraphSpec {
   std::string file;  ///< path as given ("<string>" for text)
   std::string dir;   ///< folder that relative paths are resolved against
+  std::vector<std::string> sources;  ///< every file read: the graph, then its includes
   std::int64_t tick_ns = 1000000;
   Location tick_loc;
   std::optional<std::int64_t> duration_ns;
@@ -68,7 +69,7 @@ struct GraphSpec {
   RealtimeSpec realtime;
   std::vector<SwapSpec> swaps;
   std::string control_socket;  ///< `control_socket: PATH` (live swaps; --socket overrides)
-  YNode root;  ///< the merged document (for later sections such as swaps)
+  YNode root;  ///< a document that is not a map of graph keys (empty otherwise: the sections are read above)
 };
 
 struct LoadOptions {
