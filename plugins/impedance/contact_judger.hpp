@@ -10,7 +10,8 @@
 //                   began and where the end effector is, d·(x_p − x_p,in) < −leave_m and
 //                   d·(x_p − x) < −leave_m, or
 //                   the surface is gone: for release_ticks ticks in a row, F < release, the
-//                   reference does not lead the end effector back, d·(x_r − x) ≤ 0, and it
+//                   reference does not lead the end effector back, d·(x_r − x) ≤ 0 (both of
+//                   the previous tick: a wrist that falls away leaves x_r(k−1) ahead of x(k)), and it
 //                   has fallen behind the last-felt point, d·(x_r − x_s) < −release_m
 //                   (the time rides out the bounce after a hard impact, while an element
 //                   with dynamics, the HA's, still holds x_r back). This is the F_r = 0 case: there
@@ -62,12 +63,14 @@ class ContactJudger {
       const bool plan_retreated =
           direction_ * (x_p - pos_[kPlanIn]) < -leave_m_ && direction_ * (x_p - x) < -leave_m_;
       if (force >= release_n_) pos_[kIn] = x;  // the surface is where it was last felt
-      const bool seems_gone = force < release_n_ && direction_ * (x_r_prev - x) <= 0.0 &&
+      // x_r(k−1) against x(k−1): what the controller asked relative to where the wrist was
+      const bool seems_gone = force < release_n_ && direction_ * (x_r_prev - pos_[kXPrev]) <= 0.0 &&
                               direction_ * (x_r_prev - pos_[kIn]) < -release_m_;
       pos_[kGone] = seems_gone ? pos_[kGone] + 1.0 : 0.0;
       contact_ = !(plan_retreated || pos_[kGone] >= release_ticks_);
     }
     pos_[kPlanPrev] = x_p;
+    pos_[kXPrev] = x;
     started_ = true;
     return contact_;
   }
@@ -77,18 +80,18 @@ class ContactJudger {
     pos_.fill(0.0);
   }
   bool& latched() noexcept { return contact_; }
-  /// [x_s, x_p,in, x_p(k−1), ticks gone] for a hot-swap.
+  /// [x_s, x_p,in, x_p(k−1), x(k−1), ticks gone] for a hot-swap.
   std::span<double> positions() noexcept { return pos_; }
 
  private:
-  enum { kIn, kPlanIn, kPlanPrev, kGone };
+  enum { kIn, kPlanIn, kPlanPrev, kXPrev, kGone };
   Mode mode_ = Mode::working;
   double enter_n_ = 0.1, release_n_ = 0.05;
   double leave_m_ = 0.0, release_m_ = 1e-3;
   int release_ticks_ = 1;
   double direction_ = 1.0;
   bool contact_ = false, started_ = false;
-  std::array<double, 4> pos_{};  ///< x_s, x_p,in, x_p(k−1), ticks the surface has seemed gone
+  std::array<double, 5> pos_{};  ///< x_s, x_p,in, x_p(k−1), x(k−1), ticks the surface has seemed gone
 };
 
 }  // namespace pneuma::impedance
