@@ -79,7 +79,9 @@ TEST(Limits, AliasBombIsRefusedWithinOneSecondAndOneHundredMegabytes) {
   EXPECT_NE(m.out.find((d / "bomb.yaml").string() + ":"), std::string::npos) << m.out;
   EXPECT_NE(m.out.find("error: aliases expand to more than 250,000 YAML nodes"), std::string::npos) << m.out;
   EXPECT_LT(m.cpu_s, 1.0);
-  if (!pneuma::testing::kSanitized) EXPECT_LT(m.max_rss_kb, 100 * 1024);
+  if (!pneuma::testing::kSanitized) {
+    EXPECT_LT(m.max_rss_kb, 100 * 1024);
+  }
 }
 
 TEST(Limits, AnAliasInsideItsOwnAnchorIsRefused) {
@@ -133,7 +135,9 @@ TEST(Limits, DevZeroAsAGraphOrAnIncludeIsRefusedAtOnce) {
               std::string::npos)
         << m.out;
     EXPECT_LT(m.cpu_s, 1.0);
-    if (!pneuma::testing::kSanitized) EXPECT_LT(m.max_rss_kb, 100 * 1024);
+    if (!pneuma::testing::kSanitized) {
+      EXPECT_LT(m.max_rss_kb, 100 * 1024);
+    }
   }
 }
 
@@ -165,7 +169,9 @@ TEST(Limits, AFileLargerThanTheLimitIsRefusedUnread) {
   const Measured m = run_limited({"check", (d / "huge.yaml").string()});
   EXPECT_EQ(m.code, 1) << m.out;
   EXPECT_NE(m.out.find("is larger than the limit of 32 MiB"), std::string::npos) << m.out;
-  if (!pneuma::testing::kSanitized) EXPECT_LT(m.max_rss_kb, 100 * 1024);
+  if (!pneuma::testing::kSanitized) {
+    EXPECT_LT(m.max_rss_kb, 100 * 1024);
+  }
 }
 
 }  // namespace
