@@ -82,7 +82,7 @@ ValveMode ChamberRegulator::step(double p_ref_gauge, double p_meas_gauge) noexce
         break;
     }
   }
-  in_mode_ = next == mode_ ? in_mode_ + 1 : 1;
+  in_mode_ = next == mode_ ? std::min(in_mode_ + 1, m) : 1;  // only compared with m
   mode_ = next;
 
   history_[static_cast<std::size_t>(head_)] = mode_;

@@ -3,29 +3,33 @@
 // from the pressure predicted for the moment the command will act.
 //
 // Model (the chamber of model/chamber.hpp at a nominal volume V, the volume's own motion
-// left to the observer): ṗ = f(p, s) = n R T (ṁ_in(p) s_in − ṁ_out(p) s_out) / V.
+// left to the observer), with a learnt scale κ of each valve's flow:
+//   ṗ = f(p, s) = n R T (κ_in ṁ_in(p) s_in − κ_out ṁ_out(p) s_out) / V.
 // The valves act d ticks after their command (the paper's 10 ms), so the commands of the
 // last d ticks are already on their way: the regulator knows them and integrates over them.
 // Per tick k (T the tick, p absolute inside, gauge at the ports):
-//   observer    p̂ ← p̂ + L (p_m − p̂)                         (correct with the measurement)
+//   innovation  r = p_m − p̂                              (what the last prediction missed)
+//   learning    κ_v ← clamp(κ_v + γ r g_v / (g_v² + g_0²))  (g_v = ∂p̂/∂κ_v: the model's flow
+//               through valve v since the observer forgot it; normalised gradient)
+//   observer    p̂ ← p̂ + L r,  g_v ← (1 − L) g_v
 //   predictor   q_0 = p̂, q_{j+1} = q_j + T f(q_j, s(k − d + j)), j < d   → q = p(k + d)
-//   reference   r = p_ref(k) + d·(filtered Δp_ref)            (where the reference will be)
-//   decision    e = r − q, δ_f = T f(q, fill) > 0, δ_v = −T f(q, vent) > 0:
+//   reference   r_ref = p_ref(k) + d·(filtered Δp_ref)      (where the reference will be)
+//   decision    e = r_ref − q, δ_f = T f(q, fill) > 0, δ_v = −T f(q, vent) > 0:
 //     fill → hold  when e < δ_f / 2 and the pulse is at least m ticks long
 //     vent → hold  when e > −δ_v / 2 and the pulse is at least m ticks long
-//     hold → fill  when e > max(deadband, m δ_f / 2) and the gap is at least m ticks long
-//     hold → vent  when e < −max(deadband, m δ_v / 2), same gap rule
-//   observer    p̂ ← p̂ + T f(p̂, s(k − d))                     (the valves acting now)
-// A minimum pulse of m ticks then moves the pressure by ≈ m δ and starts only when the error
-// is at least half that, so it ends within ±m δ/2 of the reference: no limit cycle around
-// it, and a chamber whose pressure sits inside the band is held with both valves shut (no
-// switching, no air). Why this converges: while filling, e falls by δ_f > 0 per tick and
-// the pulse stops within half a tick's rise of e = 0 (likewise venting); in hold, e changes
-// only through the reference and the model error, and a pulse starts only when |e| is
-// outside the band. With an exact model the pressure therefore enters the band
-// [−max(deadband, mδ/2), +max(…)] around the reference and stays there while the reference
-// is constant; model errors (conductance, volume) scale each pulse's rise, and the observer
-// keeps q honest from the measurement.
+//     hold → fill  when e > deadband + m δ_f / 2 and the gap is at least m ticks long
+//     hold → vent  when e < −(deadband + m δ_v / 2), same gap rule
+//   propagate   p̂ ← p̂ + T f(p̂, s(k − d)),  g_v += its valve-v part / κ_v
+// Why it converges, and why it does not hunt: while filling, e falls by about δ_f per tick
+// and the pulse stops within half a tick's rise of e = 0 (likewise venting). A pulse of
+// the minimum length m moves the pressure by m δ and starts only when the error exceeds
+// half of that plus the deadband, so it ends inside the band on the other side of the
+// reference: no limit cycle around it, and a chamber whose pressure sits inside the band
+// is held with both valves shut (no switching, no air). Model errors scale each pulse's
+// rise: a valve twice as large as modelled would stop every fill 10 ms of double flow too
+// late and hunt; the learnt κ removes that, and the observer keeps q honest from the
+// measurement. In hold the error changes only with the reference and the unmodelled
+// volume motion.
 #pragma once
 
 #include <array>
