@@ -1,8 +1,8 @@
 # The outer loop on the ideal position servo with the Hammerstein adaptive impedance
-# controller (eq. 8–21), working reading (DESIGN.md §4.6): the fast linear element
-# K' = 10 N/mm, C' = 0.06 N·s/mm, M' = 1e-4 N·s²/mm in mm and N, normalised adaptive step,
-# monotone static map, α frozen outside contact. Γ of eq. 26 times gamma_scale (x_st and P
-# scale with M', so eq. 26's Γ alone barely moves α with this element).
+# controller (eq. 8–21), working reading (DESIGN.md §4.6, issue 13): the fast linear element
+# K' = 10 N/mm, C' = 0.005 N·s/mm, M' = 6.25e-7 N·s²/mm in mm and N (ω_n = 4000 rad/s,
+# ζ = 1), the force-error adaptive law (α1 learns the surface's motion, α2 the gain, rates
+# 10 and 30 /s, projected onto a monotone map with α2 <= 3), α reset outside contact.
 # For the paper's literal controller (K' = C' = M' = 1, unstable at K_e = 10 N/mm, §4.6)
 # use servo_hammerstein_paper.yaml.
 tick: 1ms
@@ -22,12 +22,11 @@ blocks:
       mode: working
       length_unit: mm
       K_d: 10N/mm
-      C_d: 0.06N*s/mm
-      M_d: 1e-4N*s^2/mm
+      C_d: 0.005N*s/mm
+      M_d: 6.25e-7N*s^2/mm
       alpha0: [0, 0, 1, 0]
-      gamma_rule: eq26
-      gamma_scale: 1e6
-      outside: freeze
+      rates: [0, 0, 30, 10]
+      outside: reset
     inputs: {x_p: fk_plan.s, x: fk.s, force: servo.force, force_ref: 3, contact: judge.contact}
   ik:      {type: kinematics.inverse, inputs: {s: imp.x_r}}
   servo:

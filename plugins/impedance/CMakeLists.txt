@@ -5,6 +5,7 @@ add_library(pneuma_impedance_model STATIC
   linear_element.cpp
   lyapunov.cpp
   hammerstein_law.cpp
+  adaptive_law.cpp
   conventional_impedance.cpp
   hammerstein_impedance.cpp)
 target_include_directories(pneuma_impedance_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

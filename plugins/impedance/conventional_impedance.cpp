@@ -10,10 +10,12 @@ StepResult ConventionalImpedance::step(double x_p, double x, double force, doubl
                                        bool contact) noexcept {
   StepResult r;
   r.fe = force - force_ref;
-  const bool run = contact || s_.mode == Mode::paper;
-  if (run) {
+  if (s_.mode == Mode::paper) {  // the element's output at the start of the hold interval
     r.dx = element_.output(r.fe) / s_.length_scale;
     element_.advance(r.fe);
+  } else if (contact) {  // at its end (hammerstein_impedance.hpp): no tick of delay
+    element_.advance(r.fe);
+    r.dx = element_.output(r.fe) / s_.length_scale;
   } else {
     element_.reset();
   }

@@ -2,9 +2,12 @@
 //   M_d Δẍ' + C_d Δẋ' + K_d Δx' = F_e                       (eq. 4–6)
 // through the exactly discretised LinearElement, and x_r follows eq. (7) (reference_law.hpp).
 //   mode working: the element runs only in contact and restarts from rest at each contact
-//                 (DESIGN.md §4.2: the impedance state is reset outside contact);
+//                 (DESIGN.md §4.2: the impedance state is reset outside contact); a dynamic
+//                 element's output is read at the end of the hold interval, Δx'(k) =
+//                 C x(k+1) + D F_e(k), as in impedance.hammerstein (the static element of the
+//                 paper, M_d = C_d = 0, is the same either way);
 //   mode paper:   the element runs on every tick with F_e = F − F_r, contact only switches
-//                 x_r between eq. (7)'s two branches.
+//                 x_r between eq. (7)'s two branches; Δx'(k) = C x(k) + D F_e(k).
 // Parameters in SI (N/m, N·s/m, N·s²/m); internally in settings.length_scale units.
 #pragma once
 

@@ -3,24 +3,45 @@
 //   V_e = Ũ α, Ũ = [F_e³, F_e², F_e, 1], α = [α4, α3, α2, α1]        (eq. 8, 12; §4.4)
 //   M' Δẍ' + C' Δẋ' + K' Δx' = V_e   (state form eq. 10–12, x_st = [M'Δẋ', M'Δx'],
 //                                     exact discretisation at the block's period; §4.3)
-//   α(k) = Proj(α(k−1) − T Γ Ũᵀ s(k))                                  (eq. 17, 20, 21)
 //   x_r as in eq. (7) (law measured|planned, as impedance.conventional)
-// mode paper:   s(k) by eq. (20) exactly, projection eq. (21) with closed bounds, model and
-//               adaptation on every tick; Γ of eq. (26) by default.
-// mode working (default): s(k) = Bᵀ P x_st / (1 + ‖Ũ‖²) with P from eq. (14), α1 = 0,
-//               α2 >= alpha2_min, α4 ∈ [0, 1], α3 ∈ [0, min(10, √(3α2α4))] (a monotone
-//               static map, §4.5); outside contact the element restarts from rest and α
-//               is frozen or reset (param `outside`).
+// mode paper: α(k) = Proj_21(α(k−1) − T Γ Ũᵀ s(k)), s(k) by eq. (20) exactly, Γ of eq. (26)
+//   by default, closed bounds of eq. (21), model and adaptation on every tick, Δx'(k) = C x_st(k).
+// mode working (default; issue 13, adaptive_law.hpp has the derivation):
+//   α(k) = Proj_S(k̂)(α(k−1) + T R (Ũᵀ dz(F_e) / ((1 + ‖Ũ‖²)(1 + (F_e/band)²)) − σ(α − α0)))
+//   in contact while F > touch; R = gamma_scale · diag(rates). The force error drives it:
+//   a positive F_e raises α1 (V and Δx' up, x_r backs off) and the gain α2, so α1 learns
+//   the surface's motion (a moving environment is tracked without the conventional
+//   controller's lag) and α2 the gain the contact allows. Δx'(k) = C x_st(k+1).
+//   Bounds (S(k̂)): |α1| <= alpha1_max; alpha2_min <= α2 <= min(alpha2_max, κ_max/k̂);
+//   α4, α3 keep dV/dF_e in (0, min(alpha2_max, κ_max/k̂)] for |F_e| <= error_range, so the
+//   map is monotone and the loop stiffness (dV/dF_e)·k̂ <= κ_max (loop_stiffness_max);
+//   k̂ is the one-tick contact stiffness ΔF/Δx measured online (second differences,
+//   reverse least squares: noise on F makes it larger, the bound tighter).
+//   Stability: (i) for α frozen in S the reduced loop ė = −(g k/K') V(e) is a sector-bounded
+//   first-order loop, exponentially stable, and sampled on a first-order inner loop of
+//   lag τ it stays stable while (1 − e^(−T/τ)) κ_max/K' < 2 (κ_max < 410 N/mm for
+//   τ = 20 ms, K' = 10 N/mm; the default 200 N/mm keeps a factor 2); with α1 the loop
+//   is a PI loop s² + c α2 s + c r1 (c = g k/K'), stable for all c, α2, r1 > 0;
+//   (ii) the step is bounded (|α̇i| <= r_i/2 + σ|α − α0|), so α varies slowly against the
+//   loop and the frozen-parameter argument carries over (slowly varying systems);
+//   (iii) the direction of the step is the gradient that makes
+//   W = ∫(f − F_r) dq + (g/2K') α̃ᵀR⁻¹α̃ non-increasing in the reduced loop;
+//   (iv) dead zone, σ-modification and projection bound α under noise and bias.
+//   Outside contact: element at rest, α1 back to α0's, α2…α4 reset or frozen (`outside`).
 // Inputs:  as impedance.conventional (x_p, x double[2] m; force, force_ref N; contact bool).
 // Outputs: x_r double[2] m, dx m, force_error N, alpha double[4] [α4, α3, α2, α1] (the
-//          paper's panels (c)).
+//          paper's panels (c)), stiffness N/m (k̂; 0 until measured in a contact).
 // Params:  K_d N/m, C_d N·s/m, M_d N·s²/m: K', C', M' > 0 (default the fast working element
-//          10 N/mm, 0.06 N·s/mm, 1e-4 N·s²/mm, DESIGN §4.6; the paper's is 1 N/mm, 1 N·s/mm,
-//          1 N·s²/mm); length_unit m|mm (default mm: the paper's numbers, and Γ, P are in mm
-//          and N); alpha0 [α4, α3, α2, α1] (default [0, 0, 1, 0]); gamma_rule eq26|values;
-//          gamma [γ1 … γ4] (values); gamma_scale >= 0 multiplies Γ (0: no adaptation);
-//          alpha2_min > 0, alpha2_max (working); outside freeze|reset; axis, direction,
-//          law, mode as impedance.conventional.
+//          10 N/mm, 0.005 N·s/mm, 6.25e-7 N·s²/mm: ω_n = 4000 rad/s, ζ = 1, fast against a
+//          stiff contact's ≈ 300 rad/s resonance; the paper's is 1 N/mm, 1 N·s/mm, 1 N·s²/mm);
+//          length_unit m|mm (default mm); alpha0 [α4, α3, α2, α1] (default [0, 0, 1, 0]);
+//          paper: gamma_rule eq26|values, gamma [γ1 … γ4]; gamma_scale [0, 100] in working
+//          mode (0: no adaptation); working: rates [r4, r3, r2, r1] 1/s (default [0, 0, 10, 10]),
+//          dead_zone N (0.01; >= 3× the F/T noise std), band N (0.4), leak σ (0.01),
+//          touch N (0.05), alpha1_max N (2), alpha2_min (0.05), alpha2_max (3),
+//          alpha3_max 1/N (1), alpha4_max 1/N² (1), error_range N (10),
+//          loop_stiffness_max N/m (200 N/mm), stiffness_forget s (0.2),
+//          outside reset|freeze (reset); axis, direction, law, mode as impedance.conventional.
 #include <stdexcept>
 
 #include "block_common.hpp"
@@ -31,34 +52,71 @@ namespace pneuma::impedance {
 
 namespace {
 
+Vector4 vec4(const std::vector<double>& v) { return Vector4(v[0], v[1], v[2], v[3]); }
+
+// The working law's parameters; lengths converted to the internal unit `ls` per metre.
+WorkingLaw read_working_law(Config& c) {
+  WorkingLaw w;
+  w.rates = vec4(c.reals("rates", {.def = std::vector<double>{0, 0, 30, 10}, .min = 0.0, .max = 1e3, .size = 4,
+                                   .doc = "working: adaptation rates [r4, r3, r2, r1] (1/s)"}));
+  w.dead_zone_n = c.real("dead_zone", {.def = 0.0, .unit = "N", .min = 0.0, .max = 10.0,
+                                       .doc = "working: no adaptation while |F_e| <= this (fixed part)"});
+  w.noise_factor = c.real("noise_factor", {.def = 3.0, .min = 0.0, .max = 100.0,
+                                          .doc = "working: dead zone and touch >= this × the online F noise std"});
+  w.ringing = c.real("ringing", {.def = 2.0, .min = 0.0, .max = 100.0,
+                                 .doc = "working: weight of the fast error pulling α2 back to alpha0's"});
+  w.split_s = c.real("split", {.def = 0.02, .unit = "s", .min = 1e-4, .max = 10.0,
+                               .doc = "working: time constant of the slow/fast split of F_e"});
+  w.band_n = c.real("band", {.def = 0.4, .unit = "N", .min = 1e-3, .max = 1e3,
+                             .doc = "working: steps divided by 1 + (F_e/band)² (no wind-up on approach and impact)"});
+  w.leak = c.real("leak", {.def = 0.01, .min = 0.0, .max = 10.0, .doc = "working: σ-modification towards alpha0"});
+  w.touch_n = c.real("touch", {.def = 0.05, .unit = "N", .min = 0.0, .max = 100.0,
+                               .doc = "working: adapt only while F > touch"});
+  auto& b = w.bounds;
+  b.alpha1_max = c.real("alpha1_max", {.def = 2.0, .unit = "N", .min = 0.0, .max = 1e3, .doc = "working: |α1| bound"});
+  b.alpha2_min = c.real("alpha2_min", {.def = 0.05, .min = 1e-6, .max = 1e3, .doc = "working: floor on α2"});
+  b.alpha2_max = c.real("alpha2_max", {.def = 3.0, .min = 1e-6, .max = 1e3, .doc = "working: ceiling on α2"});
+  b.alpha3_max = c.real("alpha3_max", {.def = 1.0, .min = 0.0, .max = 1e3, .doc = "working: |α3| bound (1/N)"});
+  b.alpha4_max = c.real("alpha4_max", {.def = 1.0, .min = 0.0, .max = 1e3, .doc = "working: α4 bound (1/N²)"});
+  b.error_range = c.real("error_range", {.def = 10.0, .unit = "N", .min = 1e-3, .max = 1e4,
+                                         .doc = "working: |F_e| range over which dV/dF_e is bounded"});
+  if (b.alpha2_max < b.alpha2_min) c.error("alpha2_max must be >= alpha2_min");
+  return w;
+}
+
 class HammersteinBlock final : public Block {
  public:
   void configure(Config& c) override {
     HammersteinSettings s;
     s.base = read_settings(c, ports_, "mm");
+    const bool working = s.base.mode == Mode::working;
     const double k = c.real("K_d", {.def = 1e4, .unit = "N/m", .min = 0.0, .doc = "K' of the linear element"});
-    const double d = c.real("C_d", {.def = 60.0, .unit = "N*s/m", .min = 0.0, .doc = "C' of the linear element"});
-    const double m = c.real("M_d", {.def = 0.1, .unit = "N*s^2/m", .min = 0.0, .doc = "M' of the linear element"});
-    const auto a0 = c.reals("alpha0", {.def = std::vector<double>{0, 0, 1, 0}, .size = 4,
-                                       .doc = "initial [α4, α3, α2, α1] (eq. 12 order)"});
+    const double d = c.real("C_d", {.def = 5.0, .unit = "N*s/m", .min = 0.0, .doc = "C' of the linear element"});
+    const double m = c.real("M_d", {.def = 6.25e-4, .unit = "N*s^2/m", .min = 0.0, .doc = "M' of the linear element"});
+    s.alpha0 = vec4(c.reals("alpha0", {.def = std::vector<double>{0, 0, 1, 0}, .size = 4,
+                                       .doc = "initial [α4, α3, α2, α1] (eq. 12 order)"}));
     const bool values = c.choice("gamma_rule", {.def = "eq26", .choices = {"eq26", "values"},
-                                                .doc = "Γ from eq. 26 or from 'gamma'"}) == "values";
+                                                .doc = "paper: Γ from eq. 26 or from 'gamma'"}) == "values";
     const auto g = c.reals("gamma", {.def = std::vector<double>{1, 1, 1, 1}, .min = 0.0, .size = 4,
-                                     .doc = "diag Γ = [γ1, γ2, γ3, γ4] (gamma_rule: values)"});
-    const double gs = c.real("gamma_scale", {.def = 1.0, .min = 0.0, .doc = "Γ multiplier; 0 turns adaptation off"});
-    s.bounds.alpha2_min = c.real("alpha2_min", {.def = 0.05, .min = 1e-12, .doc = "working: floor on α2"});
-    s.bounds.alpha2_max = c.real("alpha2_max", {.def = 1e9, .min = 1e-12, .doc = "working: ceiling on α2"});
-    s.outside = c.choice("outside", {.def = "freeze", .choices = {"freeze", "reset"},
-                                     .doc = "working: α outside contact"}) == "reset"
-                    ? OutsideContact::reset
-                    : OutsideContact::freeze;
+                                     .doc = "paper: diag Γ = [γ1, γ2, γ3, γ4] (gamma_rule: values)"});
+    const double gs = c.real("gamma_scale", {.def = 1.0, .min = 0.0, .doc = "Γ (paper) or rates (working) multiplier; 0: off"});
+    s.law = read_working_law(c);
+    s.law.rates *= gs;
+    s.outside = c.choice("outside", {.def = "reset", .choices = {"reset", "freeze"},
+                                     .doc = "working: α2…α4 outside contact (α1 always restarts)"}) == "freeze"
+                    ? OutsideContact::freeze
+                    : OutsideContact::reset;
+    if (working && gs > 100.0)
+      c.error("parameter 'gamma_scale' must be <= 100 in mode working, where it multiplies 'rates' (1/s); the "
+              "normalised eq. 17 law it once scaled by 1e6 is gone (issue 13): drop gamma_scale, tune 'rates'");
+    if (working && project_working(s.alpha0, s.law.bounds) != s.alpha0)
+      c.error("parameter 'alpha0' must lie in the working bounds (alpha1_max, alpha2_min … alpha2_max, α4 >= 0, "
+              "α3² <= 3 α2 α4, dV/dF_e <= alpha2_max for |F_e| <= error_range)");
     ports_.declare(c);
     c.output("alpha", alpha_, {.size = 4, .doc = "static element [α4, α3, α2, α1]"});
-    s.alpha0 = Vector4(a0[0], a0[1], a0[2], a0[3]);
-    if (s.bounds.alpha2_max < s.bounds.alpha2_min) c.error("alpha2_max must be >= alpha2_min");
+    c.output("force_noise", noise_, {.unit = "N", .doc = "working: online std of the force noise σ̂"});
     try {
-      s.gamma = gs * (values ? Vector4(g[0], g[1], g[2], g[3])
-                             : HammersteinImpedance::gamma_for(m, d, k, s.base.length_scale));
+      s.gamma = gs * (values ? vec4(g) : HammersteinImpedance::gamma_for(m, d, k, s.base.length_scale));
       model_ = HammersteinImpedance(s, m, d, k, c.period_s());
     } catch (const std::invalid_argument& e) {
       c.error(e.what());
@@ -66,6 +124,9 @@ class HammersteinBlock final : public Block {
     c.state("element", {model_.element().state().data(), 2}, "x_st = [M'Δẋ', M'Δx'] (length_unit)");
     c.state("alpha", {model_.alpha().data(), 4}, "[α4, α3, α2, α1]");
     c.state("dx_prev", {&model_.dx_prev(), 1}, "Δx'(k−1) (length_unit)");
+    c.state("error_split", {&model_.split().total, 3}, "F_e, its slow and fast parts");
+    c.state("force_noise", {model_.noise().state().data(), 4}, "σ̂ tracker");
+    c.state("in_contact", {&model_.in_contact(), 1}, "1 inside a contact (working)");
     c.state("dx_m", {&dx_m_, 1}, "Δx' of the last tick (m): what a swap hands over");
   }
   void activate() override {
@@ -75,6 +136,7 @@ class HammersteinBlock final : public Block {
   void step(const Tick&) override {
     step_on_ports(model_, ports_, dx_m_);
     for (int i = 0; i < 4; ++i) alpha_[i] = model_.alpha()[i];
+    noise_ = model_.noise().sigma();
   }
   /// Bumpless from the conventional controller (DESIGN: HA starts from its Δx' and x_r,
   /// α = α0, the conventional model): the element starts at rest at that Δx'.
@@ -82,7 +144,7 @@ class HammersteinBlock final : public Block {
 
  private:
   ImpedancePorts ports_;
-  Output<double> alpha_;
+  Output<double> alpha_, noise_;
   HammersteinImpedance model_;
   double dx_m_ = 0.0;
 };

@@ -22,6 +22,7 @@ HammersteinImpedance::HammersteinImpedance(const HammersteinSettings& s, double 
   element_ = LinearElement(m_, c_, k_, period_s);
   p_ = solve_lyapunov(element_.a(), Eigen::Matrix2d::Identity());
   alpha_ = s.alpha0;
+  split_a_ = -std::expm1(-period_s / s.law.split_s);
 }
 
 void HammersteinImpedance::start_from(double dx_m) noexcept {
@@ -34,27 +35,40 @@ void HammersteinImpedance::reset() noexcept {
   element_.reset();
   alpha_ = s_.alpha0;
   dx_prev_ = 0.0;
+  noise_.reset();
+  in_contact_ = 0.0;
 }
 
 StepResult HammersteinImpedance::step(double x_p, double x, double force, double force_ref,
                                       bool contact) noexcept {
   StepResult r;
   r.fe = force - force_ref;
-  const bool paper = s_.base.mode == Mode::paper;
-  if (contact || paper) {
-    const double dx = element_.output(0.0);  // second order: no feedthrough
-    if (paper) {
-      alpha_ = project_eq21(adapt_eq20(alpha_, s_.gamma, r.fe, dx, dx_prev_, k_, c_, m_, period_s_));
-    } else {
-      const double bpx = p_.row(0).dot(element_.state());  // Bᵀ P x_st, B = [1, 0]ᵀ
-      alpha_ = project_monotone(adapt_normalised(alpha_, s_.gamma, r.fe, bpx, period_s_), s_.bounds);
-    }
+  if (s_.base.mode == Mode::paper) {
+    const double dx = element_.output(0.0);  // second order: no feedthrough (eq. 11, D = 0)
+    alpha_ = project_eq21(adapt_eq20(alpha_, s_.gamma, r.fe, dx, dx_prev_, k_, c_, m_, period_s_));
     element_.advance(static_map(alpha_, r.fe));
     dx_prev_ = dx;
     r.dx = dx / s_.base.length_scale;
+    r.x_r = reference(s_.base, contact, x_p, x, r.dx);
+    return r;
+  }
+  const double dz = std::max(s_.law.dead_zone_n, s_.law.noise_factor * noise_.update(force));
+  if (contact) {
+    if (in_contact_ == 0.0) {
+      alpha_[3] = s_.alpha0[3];
+      split_ = ErrorSplit{r.fe, r.fe, 0.0};
+    }
+    split_.update(r.fe, split_a_);
+    in_contact_ = 1.0;
+    const bool touching = force > std::max(s_.law.touch_n, dz);  // else no error to learn from
+    alpha_ = project_working(working_step(alpha_, s_.alpha0, s_.law, split_, dz, touching, period_s_), s_.law.bounds);
+    element_.advance(static_map(alpha_, r.fe));
+    dx_prev_ = element_.output(0.0);
+    r.dx = dx_prev_ / s_.base.length_scale;
   } else {
     element_.reset();
     dx_prev_ = 0.0;
+    in_contact_ = 0.0;
     if (s_.outside == OutsideContact::reset) alpha_ = s_.alpha0;
   }
   r.x_r = reference(s_.base, contact, x_p, x, r.dx);

@@ -1,20 +1,24 @@
 // Hammerstein adaptive (HA) impedance controller (eq. 8–21): the static cubic
 // V_e = Ũ α (eq. 8) feeds the linear element M'Δẍ' + C'Δẋ' + K'Δx' = V_e (eq. 9–12,
-// exact discretisation), α adapts by eq. (17)/(20) with Γ of eq. (26), projected by
-// eq. (21); x_r follows eq. (7) (reference_law.hpp). Per tick k:
-//   Δx'(k) = C x_st(k);  α(k) = Proj(α(k−1) − T Γ Ũᵀ s(k));  V_e(k) = Ũ(k) α(k);
-//   x_st(k+1) = Ad x_st(k) + Bd V_e(k).
-//   mode paper:   s(k) from eq. (20) (backward difference of Δx'), projection eq. (21),
+// exact discretisation); x_r follows eq. (7) (reference_law.hpp). Per tick k:
+//   mode paper:   Δx'(k) = C x_st(k); α(k) = Proj_21(α(k−1) − T Γ Ũᵀ s(k)) with s(k) of
+//                 eq. (20) and Γ of eq. (26); V_e(k) = Ũ(k) α(k); x_st(k+1) = Ad x_st + Bd V_e;
 //                 model and adaptation run on every tick (contact only switches x_r);
-//   mode working: s(k) = Bᵀ P x_st(k) / (1 + ‖Ũ‖²) with P from eq. (14), monotone
-//                 projection with a floor on α2 (hammerstein_law.hpp); outside contact the
-//                 element restarts from rest and α is frozen or reset to α0 (DESIGN §4.2, 4.5).
+//   mode working: α(k) by adaptive_law.hpp (force-error gradient, projected onto the set
+//                 where the loop keeps its stability margin given the online stiffness k̂);
+//                 V_e(k) = Ũ(k) α(k); x_st(k+1) = Ad x_st(k) + Bd V_e(k); Δx'(k) = C x_st(k+1),
+//                 the element's output at the end of the hold interval (with the paper's
+//                 D = 0 read at its start, a fast element answers one tick late, and that
+//                 tick costs 15 % of impact on a stiff contact). Outside contact the element
+//                 restarts from rest, α1 returns to α0's (it holds the surface's motion of
+//                 that contact), α2…α4 are frozen or reset (`outside`), k̂ is forgotten.
 // K', C', M' > 0 in SI (N/m, N·s/m, N·s²/m); the law runs in settings.length_scale units,
 // which is what gives the paper's "K' = C' = M' = 1" (mm and N, DESIGN §4.6) its meaning.
 #pragma once
 
 #include <Eigen/Core>
 
+#include "adaptive_law.hpp"
 #include "conventional_impedance.hpp"
 #include "hammerstein_law.hpp"
 #include "linear_element.hpp"
@@ -27,9 +31,9 @@ enum class OutsideContact { freeze, reset };
 struct HammersteinSettings {
   ImpedanceSettings base;
   Vector4 alpha0 = Vector4(0.0, 0.0, 1.0, 0.0);
-  Vector4 gamma = Vector4::Zero();  ///< diag Γ (γ1 … γ4), internal units
-  WorkingBounds bounds;
-  OutsideContact outside = OutsideContact::freeze;
+  Vector4 gamma = Vector4::Zero();  ///< diag Γ (γ1 … γ4), internal units (mode paper)
+  WorkingLaw law;                   ///< mode working; stiffnesses in internal units
+  OutsideContact outside = OutsideContact::reset;
 };
 
 class HammersteinImpedance {
@@ -47,6 +51,10 @@ class HammersteinImpedance {
   LinearElement& element() noexcept { return element_; }
   const Eigen::Matrix2d& p() const noexcept { return p_; }
   double dx_prev() const noexcept { return dx_prev_; }
+  NoiseLevel& noise() noexcept { return noise_; }
+  ErrorSplit& split() noexcept { return split_; }
+  /// 1 while the working law is in a contact (α1 restarts when a contact begins).
+  double& in_contact() noexcept { return in_contact_; }
   /// At rest at Δx' = dx_m (m): x_st = [0, M'Δx'] (a swap from another controller).
   void start_from(double dx_m) noexcept;
   double& dx_prev() noexcept { return dx_prev_; }
@@ -63,6 +71,10 @@ class HammersteinImpedance {
   double period_s_ = 1e-3;
   Vector4 alpha_ = Vector4(0.0, 0.0, 1.0, 0.0);
   double dx_prev_ = 0.0;  ///< Δx'(k−1), internal length unit
+  NoiseLevel noise_;
+  ErrorSplit split_;
+  double split_a_ = 0.05;
+  double in_contact_ = 0.0;
 };
 
 }  // namespace pneuma::impedance

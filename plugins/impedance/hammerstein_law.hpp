@@ -8,13 +8,8 @@
 //   paper   (eq. 20 exactly): α(k) = α(k−1) − T Γ Ũᵀ s,
 //           s = M'²(K'+M')/(2C'K') · (Δx'(k) − Δx'(k−1))/T + M'²/(2K') · Δx'(k)
 //           (eq. 17 with x_st = [M'Δẋ', M'Δx'] and Δẋ' by a backward difference);
-//   working: α(k) = α(k−1) − T Γ Ũᵀ (Bᵀ P x_st(k)) / (1 + ‖Ũ‖²)  (normalised step, §4.6),
-//           Δẋ' from the state, P from eq. (14).
-// Projection:
-//   paper   (eq. 21, closed bounds, §4.5): α1 ∈ [0, 1], α2 ≥ 0, α3 ∈ [0, 10], α4 ∈ [0, 1];
-//   working: α1 = 0, α2 ∈ [α2_min, α2_max], α4 ∈ [0, 1], α3 ∈ [0, min(10, √(3 α2 α4))]:
-//           dV/dF_e = α2 + 2α3 F_e + 3α4 F_e² > 0, so V_e(F_e) is monotone with its only
-//           zero at F_e = 0 (steady force = F_r).
+//   working: adaptive_law.hpp (the force-error law that replaces it, issue 13).
+// Projection (eq. 21, closed bounds, §4.5): α1 ∈ [0, 1], α2 ≥ 0, α3 ∈ [0, 10], α4 ∈ [0, 1].
 // All lengths in the caller's unit (the block's length_unit), forces in N.
 #pragma once
 
@@ -37,18 +32,7 @@ Vector4 gamma_eq26(double k, double c, double m);
 Vector4 adapt_eq20(const Vector4& alpha_prev, const Vector4& gamma, double fe, double dx,
                    double dx_prev, double k, double c, double m, double period_s) noexcept;
 
-/// One normalised step of eq. (17): `bpx` = Bᵀ P x_st(k). Returns α(k) before projection.
-Vector4 adapt_normalised(const Vector4& alpha_prev, const Vector4& gamma, double fe, double bpx,
-                         double period_s) noexcept;
-
-struct WorkingBounds {
-  double alpha2_min = 0.05;
-  double alpha2_max = 1e9;
-};
-
 /// Eq. (21) with closed bounds.
 Vector4 project_eq21(const Vector4& alpha) noexcept;
-/// The working projection: α1 = 0, floored α2, monotone cubic.
-Vector4 project_monotone(const Vector4& alpha, const WorkingBounds& b) noexcept;
 
 }  // namespace pneuma::impedance

@@ -1,6 +1,6 @@
 # Controllers: one test per equation (models only) and graph-level tests (blocks + plant).
 pneuma_add_test(test_control
-  SOURCES test_lyapunov.cpp test_linear_element.cpp test_hammerstein_law.cpp test_impedance.cpp
+  SOURCES test_lyapunov.cpp test_linear_element.cpp test_hammerstein_law.cpp test_adaptive_law.cpp test_impedance.cpp
           test_psa_mfac.cpp test_kinematics.cpp test_trajectory.cpp test_supervisor.cpp
   LIBS pneuma_impedance_model pneuma_mfac_model pneuma_kinematics_model pneuma_trajectory_model
        pneuma_safety_model
@@ -16,6 +16,10 @@ pneuma_add_test(test_control_graph
 # sensors and valve_pwm plugins.
 if(TARGET pneuma_plant)
   pneuma_add_test(test_control_servo SOURCES test_graph_servo.cpp LIBS pneuma_testing LABELS control graph)
+endif()
+if(TARGET pneuma_plant AND TARGET pneuma_sensors)
+  # The working HA's α under F/T noise over 10 minutes simulated (issue 13).
+  pneuma_add_test(test_control_noise SOURCES test_graph_noise.cpp LIBS pneuma_testing LABELS control graph)
 endif()
 if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm)
   pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp LIBS pneuma_testing LABELS control graph slow)

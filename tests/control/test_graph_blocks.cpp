@@ -4,6 +4,7 @@
 // F = K_e·max(0, s_Y − s_e) (basic.sum → basic.gain → basic.saturation).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "graph_helpers.hpp"
@@ -81,22 +82,23 @@ TEST(GraphEq8, HammersteinWithGammaZeroEqualsConventionalInTheLoop) {
 }
 
 TEST(GraphEq8, HammersteinWorkingReachesFrAndExposesAlpha) {
-  // Fast element in mm (§4.6) on the 20 ms servo: τ C'K' = 0.012 > α2 K_e M' = 0.001 (stable;
-  // on the one-tick servo the loop gain is 1/T and the same element is unstable).
-  // x_st = [M'Δẋ', M'Δx'] and P scale with M' = 1e-4, so eq. (26)'s Γ moves α by ~1e-8 per
-  // contact: gamma_scale 1e6 makes the adaptation visible.
-  const auto r = outer("impedance.hammerstein", "{gamma_scale: 1e6}", 3.0, 10000);
+  // The working element and law (adaptive_law.hpp, issue 13) on the 20 ms servo: F_r is
+  // reached (the bias α1 is an integral state whose approach wind-up decays with ≈ 5 /s:
+  // 0.1 mN remain 1 s after contact), α adapts in contact and stays as it was outside.
+  const auto r = outer("impedance.hammerstein", "{outside: freeze}", 3.0, 10000);
   const double t_in = ct::first_time_above(r, "judge.contact", 0.5);
   ASSERT_GT(t_in, 0.5);
-  EXPECT_LT(ct::max_abs_error(r, "env.y", 3.0, t_in + 1.0, 4.5), 1e-6);
+  EXPECT_LT(ct::max_abs_error(r, "env.y", 3.0, t_in + 1.0, 4.5), 1e-3);
+  EXPECT_LT(ct::max_abs_error(r, "env.y", 3.0, t_in + 2.5, 4.5), 1e-5);
   EXPECT_EQ(r.column("imp.alpha[2]")[0], 1.0);  // α0 before contact
   const std::size_t i = ct::index_at(r, 4.0);
-  const double a4 = r.column("imp.alpha[0]")[i], a3 = r.column("imp.alpha[1]")[i];
-  const double a2 = r.column("imp.alpha[2]")[i], a1 = r.column("imp.alpha[3]")[i];
-  EXPECT_GT(std::abs(a2 - 1.0), 1e-2);  // adapted during the impact
-  EXPECT_GT(a4, 0.0);
-  EXPECT_LE(a3 * a3, 3 * a2 * a4);  // monotone static map
-  EXPECT_EQ(a1, 0.0);
+  EXPECT_GT(r.column("imp.alpha[2]")[i], 1.0);  // the approach's error raised the gain
+  EXPECT_EQ(r.column("imp.alpha[0]")[i], 0.0);  // α4, α3: their rates are 0 by default
+  EXPECT_EQ(r.column("imp.alpha[1]")[i], 0.0);
+  double a1 = 0;
+  for (std::size_t k = 0; k < i; ++k) a1 = std::max(a1, std::abs(r.column("imp.alpha[3]")[k]));
+  EXPECT_GT(a1, 1e-3);  // the bias moved during the contact
   // Frozen after the judger releases (outside: freeze).
   EXPECT_EQ(r.column("imp.alpha[2]").back(), r.at("imp.alpha[2]", 5.9));
+  EXPECT_EQ(r.column("imp.alpha[3]").back(), r.at("imp.alpha[3]", 5.9));
 }

@@ -59,14 +59,6 @@ TEST(Eq20, IsEq17WithBackwardDifferenceOfTheState) {
   EXPECT_LT((imp::adapt_eq20(a0, g, 0.7, dx, dxp, k, c, m, T) - by17).norm(), 1e-15);
 }
 
-TEST(Eq17, WorkingStepIsEq17NormalisedByOnePlusRegressorNorm) {
-  const Vector4 g(0.1, 0.2, 0.3, 0.4), a0(0, 0, 1, 0);
-  const double fe = 2.0, bpx = 0.8, T = 1e-3;  // ‖Ũ‖² = 64 + 16 + 4 + 1 = 85
-  const Vector4 a = imp::adapt_normalised(a0, g, fe, bpx, T);
-  EXPECT_NEAR(a[2], 1.0 - T * 0.3 * 2.0 * 0.8 / 86.0, 1e-16);
-  EXPECT_NEAR(a[0], 0.0 - T * 0.1 * 8.0 * 0.8 / 86.0, 1e-16);
-}
-
 TEST(Eq21, ProjectionKeepsAlphaInTheClosedBounds) {
   const double big = 1e6;
   for (double v : {-big, -1.0, 0.0, 0.5, 1.0, 5.0, 10.0, 20.0, big}) {
@@ -83,25 +75,4 @@ TEST(Eq21, ProjectionKeepsAlphaInTheClosedBounds) {
   const Vector4 inside(0.5, 3, 2, 0.25);
   EXPECT_EQ(imp::project_eq21(inside), inside);
   EXPECT_EQ(imp::project_eq21(Vector4(2, 11, 7, -1)), Vector4(1, 10, 7, 0));
-}
-
-TEST(Eq21, WorkingProjectionGivesAMonotoneMapWithItsOnlyZeroAtFeZero) {
-  const imp::WorkingBounds b{.alpha2_min = 0.05, .alpha2_max = 100};
-  for (double a4 : {0.0, 0.3, 2.0})
-    for (double a3 : {-2.0, 0.0, 1.0, 50.0})
-      for (double a2 : {-1.0, 0.01, 1.0})
-        for (double a1 : {-0.5, 0.0, 0.7}) {
-          const Vector4 a = imp::project_monotone(Vector4(a4, a3, a2, a1), b);
-          EXPECT_EQ(a[3], 0.0);
-          EXPECT_GE(a[2], 0.05);
-          EXPECT_LE(a[0], 1.0);
-          EXPECT_LE(a[1] * a[1], 3 * a[2] * a[0] * (1 + 1e-12));
-          EXPECT_EQ(imp::static_map(a, 0.0), 0.0);
-          double prev = imp::static_map(a, -30.0);
-          for (double fe = -29.9; fe < 30; fe += 0.1) {
-            const double v = imp::static_map(a, fe);
-            EXPECT_GT(v, prev);
-            prev = v;
-          }
-        }
 }

@@ -26,7 +26,8 @@ void expect_equivalent(imp::Mode mode, double conv_scale, double ha_scale, doubl
   imp::ConventionalImpedance conv({.mode = mode, .direction = -1, .length_scale = conv_scale}, m, c, k, T);
   imp::HammersteinSettings hs;
   hs.base = {.mode = mode, .direction = -1, .length_scale = ha_scale};
-  hs.gamma = imp::Vector4::Zero();  // adaptation off
+  hs.gamma = imp::Vector4::Zero();  // adaptation off (mode paper)
+  hs.law.rates = imp::Vector4::Zero();  // (mode working)
   imp::HammersteinImpedance ha(hs, m, c, k, T);
   for (int i = 0; i < 1500; ++i) {
     const Sample s = input(i);
@@ -92,25 +93,53 @@ TEST(Eq7, WorkingModeRestartsTheElementAtEachContactPaperModeDoesNot) {
   }
   EXPECT_EQ(w.element().state().norm(), 0.0);
   EXPECT_GT(p.element().state().norm(), 0.0);
-  EXPECT_EQ(w.step(0, 0, 5, 3, true).dx, 0.0);  // from rest, no feedthrough
+  // From rest: the paper's output at the start of the hold interval has no feedthrough; the
+  // working one, at its end, answers within the tick (C Bd F_e: 2 N over 1 ms of the element).
+  imp::ConventionalImpedance w2({.mode = imp::Mode::working}, m, c, k, 1e-3);
+  imp::ConventionalImpedance p2({.mode = imp::Mode::paper}, m, c, k, 1e-3);
+  const double dx = w2.step(0, 0, 5, 3, true).dx;
+  EXPECT_NEAR(dx, w2.element().state()[1] / m, 1e-18);
+  EXPECT_GT(dx, 0.0);
+  EXPECT_EQ(p2.step(0, 0, 5, 3, true).dx, 0.0);
 }
 
-TEST(Eq8, WorkingAdaptationFreezesOrResetsAlphaOutsideContact) {
+TEST(Eq8, FastWorkingElementIsTheStaticConventionalElementWithinTheTick) {
+  // K' = 10 N/mm, C' = 0.005 N·s/mm, M' = 6.25e-7 N·s²/mm (ω_n = 4000 rad/s, ζ = 1), α = α0:
+  // read at the end of each hold interval it follows F_e/K' within 2 % after a step, where
+  // the start-of-interval reading would be a tick late (0 on the first tick).
   imp::HammersteinSettings hs;
   hs.base.length_scale = 1000;
-  hs.gamma = imp::HammersteinImpedance::gamma_for(0.1, 60, 1e4, 1000);
-  imp::HammersteinImpedance freeze(hs, 0.1, 60, 1e4, 1e-3);
+  hs.law.rates = imp::Vector4::Zero();
+  imp::HammersteinImpedance ha(hs, 6.25e-4, 5.0, 1e4, 1e-3);
+  imp::ConventionalImpedance conv({}, 0, 0, 1e4, 1e-3);
+  for (int i = 0; i < 20; ++i) {
+    const double f = i < 10 ? 5.0 : 4.0;
+    const double a = conv.step(0, 0, f, 3, true).dx, b = ha.step(0, 0, f, 3, true).dx;
+    EXPECT_NEAR(b, a, (i == 0 || i == 10 ? 0.10 : 0.02) * std::abs(a)) << "tick " << i;
+  }
+}
+
+TEST(Eq8, WorkingAdaptationOutsideContactRestartsTheBiasAndFreezesOrResetsTheRest) {
+  imp::HammersteinSettings hs;
+  hs.base.length_scale = 1000;
+  hs.outside = imp::OutsideContact::freeze;
+  imp::HammersteinImpedance freeze(hs, 6.25e-4, 5.0, 1e4, 1e-3);
   hs.outside = imp::OutsideContact::reset;
-  imp::HammersteinImpedance reset(hs, 0.1, 60, 1e4, 1e-3);
+  imp::HammersteinImpedance reset(hs, 6.25e-4, 5.0, 1e4, 1e-3);
   for (int i = 0; i < 300; ++i) {
-    freeze.step(0, 0, 8, 3, true);
-    reset.step(0, 0, 8, 3, true);
+    freeze.step(0, 0, 3.5, 3, true);
+    reset.step(0, 0, 3.5, 3, true);
   }
   const imp::Vector4 adapted = freeze.alpha();
-  EXPECT_LT(adapted[2], 1.0);  // F_e > 0 and Δx' > 0 lower α2
+  EXPECT_GT(adapted[2], 1.0);  // F_e = 0.5 N persists: more gain
+  EXPECT_GT(adapted[3], 0.0);  // and a bias that backs x_r off
   freeze.step(0, 0, 0, 3, false);
   reset.step(0, 0, 0, 3, false);
-  EXPECT_EQ(freeze.alpha(), adapted);
+  EXPECT_EQ(freeze.alpha()[2], adapted[2]);
+  EXPECT_EQ(freeze.alpha()[3], adapted[3]);  // held until the next contact begins
+  freeze.step(0, 0, 3, 3, true);
+  EXPECT_EQ(freeze.alpha()[3], 0.0);  // a new contact: the last surface's motion is forgotten
+  EXPECT_EQ(freeze.alpha()[2], adapted[2] - 1e-3 * 30 * 0.01 * (adapted[2] - 1.0));  // F_e = 0: leak only
   EXPECT_EQ(reset.alpha(), imp::Vector4(0, 0, 1, 0));
 }
 

@@ -4,6 +4,7 @@
 // reproduced result (or silently "fixes" a documented failure) fails CI.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -65,17 +66,20 @@ TEST(ReproVerdicts, ImpactPeaksOnTheServo) {
 }
 
 // Fig. 11 (eq. 27, moving): above 100 N only with the planned reading of eq. 7; the working
-// HA stays below 5 N but its steady error is larger than the conventional one's (the
-// documented exception to issue 5's acceptance).
+// HA stays below 2 N and, since issue 13, tracks the moving surface with a tenth of the
+// conventional controller's steady error (it was the documented exception of issue 5).
 TEST(ReproVerdicts, Eq27MovingOnTheServo) {
   const CaseRun p = run("fig11_servo_planned");
   const CaseRun c = run("fig11_servo_conventional");
   const CaseRun w = run("fig11_servo_working");
   EXPECT_GT(p.m.max_force_n, 100.0);
   EXPECT_LT(c.m.max_force_n, 2.0);
-  EXPECT_LT(w.m.max_force_n, 5.0);
-  EXPECT_GT(w.m.steady_rms_n, 2.0 * c.m.steady_rms_n);
-  EXPECT_LT(w.alpha[2].back(), 0.5);  // α2 adapts down in the cubic environment
+  EXPECT_LT(w.m.max_force_n, 2.0);
+  EXPECT_LT(w.m.steady_rms_n, 0.5 * c.m.steady_rms_n);  // measured 0.023 vs 0.229 N
+  EXPECT_LE(w.m.impact_peak_n, c.m.impact_peak_n * 1.01 + 1e-3);
+  double a1 = 0;
+  for (double v : w.alpha[3]) a1 = std::max(a1, std::abs(v));
+  EXPECT_GT(a1, 0.1);  // α1 holds the surface's motion (≈ 0.5 N at its fastest)
 }
 
 // Experiments on the servo (square wave into hand-held objects, F_r = 3 N): the working HA

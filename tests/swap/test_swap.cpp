@@ -56,7 +56,7 @@ swaps:
   - at: 0.9s
     block: imp
     type: impedance.hammerstein
-    params: {mode: working, length_unit: mm, K_d: 10N/mm, C_d: 0.06N*s/mm, M_d: 1e-4N*s^2/mm, gamma_scale: 1e6}
+    params: {mode: working, length_unit: mm, K_d: 10N/mm, C_d: 0.06N*s/mm, M_d: 1e-4N*s^2/mm}
 )";
   const fs::path file = fs::temp_directory_path() / "pneuma_swap_conv_ha.yaml";
   std::ofstream(file) << text;

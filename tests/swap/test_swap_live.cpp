@@ -45,7 +45,7 @@ TEST(SwapLive, ThroughTheSocketWithoutAMissedTick) {
   EXPECT_NE(refused.find("error: swap of 'imp' to basic.gain refused: input 'u' (double) is not connected"),
             std::string::npos) << refused;
   const std::string ok = pneuma::control_request(
-      sock.string(), "swap imp impedance.hammerstein K_d=10N/mm C_d=0.06N*s/mm M_d=1e-4N*s^2/mm gamma_scale=1e6");
+      sock.string(), "swap imp impedance.hammerstein K_d=10N/mm C_d=0.06N*s/mm M_d=1e-4N*s^2/mm");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(ok, m, std::regex(R"(^ok: swap imp .* at tick (\d+) \(requested at tick (\d+), active (\d+) ticks later\))")))
       << ok;

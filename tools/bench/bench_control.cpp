@@ -31,7 +31,7 @@ blocks:
   stiff:   {type: basic.gain, params: {k: 10000}, inputs: {u: pen.y}}
   env:     {type: basic.saturation, params: {lower: 0, upper: 1e9}, inputs: {u: stiff.y}}
   judge:   {type: impedance.judger, inputs: {force: env.y, x_p: fk_plan.s, x_r: imp.x_r}}
-  imp:     {type: impedance.hammerstein, params: {gamma_scale: 1e6},
+  imp:     {type: impedance.hammerstein, params: {},
             inputs: {x_p: fk_plan.s, x: fk.s, force: env.y, force_ref: 3, contact: judge.contact}}
   ik:      {type: kinematics.inverse, inputs: {s: imp.x_r}}
   mfac:    {type: mfac.psa, inputs: {theta_ref: ik.theta, theta: plant.y}}

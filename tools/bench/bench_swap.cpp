@@ -35,7 +35,7 @@ void BM_Tick(benchmark::State& state) {
 void BM_SwapTick(benchmark::State& state) {
   auto g = servo_graph();
   pneuma::Diagnostics d;
-  // the first swap is conventional → HA; then HA → HA with another Γ scale (a live
+  // the first swap is conventional → HA; then HA → HA with another rate scale (a live
   // parameter change); HA → conventional is refused (HA has an extra output, alpha)
   pneuma::YNode ha;
   ha.type = pneuma::YNode::Type::map;
@@ -43,7 +43,7 @@ void BM_SwapTick(benchmark::State& state) {
   gs.type = pneuma::YNode::Type::scalar;
   bool flip = false;
   for (auto _ : state) {
-    gs.scalar = flip ? "2e6" : "1e6";
+    gs.scalar = flip ? "2" : "1";
     auto plan = g->prepare_swap("imp", "impedance.hammerstein", ha, "", {}, d);
     if (!plan) {
       state.SkipWithError(d.str().c_str());
