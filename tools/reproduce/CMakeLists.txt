@@ -1,6 +1,7 @@
 # pneuma reproduce (issue 5): runs configs/paper/ in process, writes metrics.csv,
 # REPORT.md and gnuplot figures. The CLI links this library and dispatches `reproduce`.
-add_library(pneuma_reproduce STATIC reproduce.cpp cases.cpp metrics.cpp plots.cpp report.cpp claims.cpp)
+add_library(pneuma_reproduce STATIC reproduce.cpp cases.cpp metrics.cpp plots.cpp report.cpp claims.cpp
+  sweep.cpp sweep_report.cpp)
 target_include_directories(pneuma_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
 target_link_libraries(pneuma_reproduce PUBLIC pneuma_core PRIVATE Boost::program_options Threads::Threads)

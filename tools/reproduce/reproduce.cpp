@@ -1,16 +1,18 @@
-// pneuma reproduce [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots]
+// pneuma reproduce [--sweep] [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots]
 // Runs every case of configs/paper/ (one Graph per case, cases spread over the cores),
 // then writes DIR/metrics.csv, DIR/REPORT.md, DIR/data/*.dat and, with gnuplot, one PNG
-// and one SVG per figure. Exit: 0 ok; 1 a case failed to load or run, or figures were
-// asked for and gnuplot is missing or failed (metrics.csv and REPORT.md are still written);
-// 2 usage.
+// and one SVG per figure. --sweep runs the family of sweep.hpp instead (the working HA
+// against the conventional controller, issue 13): prints the table, writes DIR/SWEEP.md,
+// DIR/sweep.csv and DIR/sweep.png. Exit: 0 ok; 1 a case failed to load or run, or figures
+// were asked for and gnuplot is missing or failed (the tables are still written); 2 usage.
+#include <fnmatch.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -18,8 +20,10 @@
 
 #include "cases.hpp"
 #include "commands.hpp"
+#include "parallel.hpp"
 #include "plots.hpp"
 #include "report.hpp"
+#include "sweep.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -33,40 +37,77 @@ std::string default_configs() {
   return std::string(PNEUMA_SOURCE_DIR) + "/configs/paper";
 }
 
-// Runs `n` jobs over `threads` threads; `job(i)` must be thread-safe.
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, bool bar, const char* what, F job) {
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex out;
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      job(i);
-      const std::size_t d = ++done;
-      if (bar) {
-        std::lock_guard<std::mutex> l(out);
-        const int w = 40, k = static_cast<int>(w * d / n);
-        std::fprintf(stderr, "\r%-8s [%s%s] %zu/%zu", what, std::string(k, '#').c_str(), std::string(w - k, ' ').c_str(),
-                     d, n);
-        if (d == n) std::fprintf(stderr, "\n");
-      }
+using reproduce::parallel_for;
+
+// pneuma reproduce --sweep: the HA against the conventional controller over the family.
+int run_sweep(const std::string& out, const std::string& configs, const std::string& only, unsigned jobs, bool bar,
+              bool plots, bool list) {
+  std::vector<reproduce::SweepCase> cases;
+  for (const auto& c : reproduce::sweep_grid())
+    if (fnmatch(only.c_str(), c.name.c_str(), 0) == 0) cases.push_back(c);
+  if (cases.empty()) {
+    std::cerr << "pneuma reproduce: no sweep case matches '" << only << "'\n";
+    return 2;
+  }
+  if (list) {
+    for (const auto& c : cases) std::cout << c.name << "\n";
+    return 0;
+  }
+  std::error_code ec;
+  for (const char* sub : {"", "/data", "/plots"}) fs::create_directories(out + sub, ec);
+  if (ec) {
+    std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
+    return 1;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<reproduce::SweepRow> rows(cases.size());
+  parallel_for(cases.size(), jobs, bar, "sweep", [&](std::size_t i) { rows[i] = reproduce::run_sweep_case(cases[i], configs); });
+  int rc = 0;
+  for (const auto& r : rows)
+    if (!r.error.empty()) {
+      std::cerr << "pneuma reproduce: " << r.c.name << ": " << r.error << "\n";
+      rc = 1;
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  reproduce::print_sweep_table(std::cout, rows);
+  reproduce::write_sweep_csv(out + "/sweep.csv", rows);
+  {
+    std::ofstream md(out + "/SWEEP.md");
+    md << "# Beyond the paper: working HA against conventional impedance (pneuma reproduce --sweep)\n\n"
+       << reproduce::sweep_summary_markdown(rows) << "\n![sweep](sweep.png)\n\n```\n";
+    reproduce::print_sweep_table(md, rows);
+    md << "```\n";
+  }
+  const std::string script = reproduce::write_sweep_figure(out, rows);
+  if (plots) {
+    std::string why;
+    if (!reproduce::have_gnuplot()) {
+      std::cerr << "pneuma reproduce: gnuplot not found: the figure is not drawn (plots/sweep.gp)\n";
+      rc = 1;
+    } else if (!reproduce::run_gnuplot(out, script, why)) {
+      std::cerr << "pneuma reproduce: " << why << "\n";
+      rc = 1;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "%zu sweep cases (%zu runs) in %.1f s on %u threads: %s/SWEEP.md, %s/sweep.csv%s\n", rows.size(),
+               2 * rows.size(), wall, jobs, out.c_str(), out.c_str(), plots ? (", " + out + "/sweep.png").c_str() : "");
+  return rc;
 }
 
 }  // namespace
 
 int cmd_reproduce(const Args& args) {
-  const char* usage = "usage: pneuma reproduce [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots]";
+  const char* usage =
+      "usage: pneuma reproduce [--sweep] [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots] [--list]";
   po::options_description o("options");
   o.add_options()("help,h", "show this help")("out,o", po::value<std::string>()->default_value("reproduction"),
                                                "output folder (created)")(
       "only", po::value<std::string>()->default_value("*"), "glob over case names, e.g. 'fig1[01]_*' or '*_servo_*'")(
       "configs", po::value<std::string>(), "folder of the case graphs (default: ./configs/paper, else the source tree's)")(
       "jobs,j", po::value<unsigned>()->default_value(0), "threads (0: one per core)")(
-      "no-plots", "do not run gnuplot (data and scripts are still written)")("list", "print the case names and exit");
+      "no-plots", "do not run gnuplot (data and scripts are still written)")("list", "print the case names and exit")(
+      "sweep", "beyond the paper: the working HA against conventional over the environment family on the ideal "
+               "servo; prints the table, writes DIR/SWEEP.md, DIR/sweep.csv and DIR/sweep.png");
   po::variables_map vm;
   try {
     po::store(po::command_line_parser(args).options(o).run(), vm);
@@ -79,12 +120,19 @@ int cmd_reproduce(const Args& args) {
     std::cout << usage << "\n\nRuns the paper's cases (configs/paper/, one graph per case named\n"
               << "figNN_PLANT[_OBJECT]_CONTROLLER), writes DIR/metrics.csv, DIR/REPORT.md, DIR/data/ and,\n"
               << "with gnuplot (Debian: gnuplot-nox), DIR/FIG_PLANT.png and .svg per figure.\n"
-              << "Exit 1 when a case fails to load, or when gnuplot is missing or fails without --no-plots.\n\n"
+              << "Exit 1 when a case fails to load, or when gnuplot is missing or fails without --no-plots.\n"
+              << "--sweep runs the 440 cases of the family instead (sweep.hpp: linear and eq. 27, fixed and moving,\n"
+              << "F_r 0-10 N, K3 5-30 N/mm^3, modulation 0-1 at pi/20-pi/5 rad/s, 1st- and 2nd-order servo).\n\n"
               << o;
     return 0;
   }
   const std::string out = vm["out"].as<std::string>();
   const std::string configs = vm.count("configs") ? vm["configs"].as<std::string>() : default_configs();
+  unsigned jobs = vm["jobs"].as<unsigned>();
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  const bool bar = isatty(STDERR_FILENO) != 0;
+  if (vm.count("sweep"))
+    return run_sweep(out, configs, vm["only"].as<std::string>(), jobs, bar, !vm.count("no-plots"), vm.count("list"));
   const auto ids = reproduce::discover_cases(configs, vm["only"].as<std::string>());
   if (ids.empty()) {
     std::cerr << "pneuma reproduce: no case in '" << configs << "' matches '" << vm["only"].as<std::string>() << "'\n";
@@ -100,9 +148,6 @@ int cmd_reproduce(const Args& args) {
     std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
     return 1;
   }
-  unsigned jobs = vm["jobs"].as<unsigned>();
-  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  const bool bar = isatty(STDERR_FILENO) != 0;
   const auto t0 = std::chrono::steady_clock::now();
 
   std::vector<reproduce::CaseRun> runs(ids.size());

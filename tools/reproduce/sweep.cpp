@@ -1,0 +1,108 @@
+#include "sweep.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace pneuma::reproduce {
+
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string trim(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+CaseRun run_one(const std::string& file, const std::string& name, const std::vector<std::string>& sets) {
+  CaseId id;
+  id.name = name;
+  id.file = file;
+  id.figure = "sweep";
+  id.plant = "servo";
+  LoadOptions lo;
+  lo.sets = sets;
+  return run_case(id, lo);
+}
+
+double span(const std::vector<double>& v) {
+  if (v.empty()) return kNaN;
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return *hi - *lo;
+}
+
+}  // namespace
+
+std::vector<std::string> SweepCase::sets() const {
+  std::vector<std::string> s = {"blocks.imp.inputs.force_ref=" + trim(force_ref),
+                                std::string("blocks.servo.params.response=") + (second_order ? "second_order" : "first_order"),
+                                std::string("blocks.servo.params.env=paper_") + (cubic ? "eq27_" : "") + (moving ? "moving" : "fixed")};
+  if (cubic) {
+    s.push_back("blocks.servo.params.env_k_cubic=" + trim(k_cubic) + "N/mm^3");
+    s.push_back("blocks.servo.params.env_k_mod_amplitude=" + trim(mod_amplitude));
+    s.push_back("blocks.servo.params.env_k_mod_omega=" + num(std::numbers::pi / mod_divisor));
+  }
+  return s;
+}
+
+std::vector<SweepCase> sweep_grid() {
+  std::vector<SweepCase> out;
+  for (bool second : {false, true})
+    for (bool moving : {false, true})
+      for (double fr : {0.0, 1.0, 3.0, 5.0, 10.0}) {
+        SweepCase c;
+        c.moving = moving;
+        c.second_order = second;
+        c.force_ref = fr;
+        const std::string tail = std::string(moving ? "_moving" : "_fixed") + (second ? "_lag2" : "_lag1") + "_F" + trim(fr);
+        c.name = "lin" + tail;
+        out.push_back(c);
+        c.cubic = true;
+        for (double k : {5.0, 15.0, 30.0})
+          for (double a : {0.0, 0.5, 1.0})
+            for (int w : {20, 10, 5}) {
+              if (a == 0.0 && w != 10) continue;  // no modulation: its frequency is moot
+              c.k_cubic = k;
+              c.mod_amplitude = a;
+              c.mod_divisor = w;
+              c.name = "eq27" + tail + "_K" + trim(k) + "_a" + trim(a) + "_w" + std::to_string(w);
+              out.push_back(c);
+            }
+      }
+  return out;
+}
+
+SweepTargets judge(const SweepCase& c, const Metrics& conv, const Metrics& ha) {
+  SweepTargets t;
+  const double tol = 1e-3;  // N: the conventional controller reaches 1e-12 N in fixed linear cases
+  t.impact = ha.impact_peak_n <= 1.05 * std::max(conv.impact_peak_n, c.force_ref) + tol;
+  t.rms = ha.steady_rms_n <= 1.01 * conv.steady_rms_n + tol;
+  t.moving = !c.moving || ha.steady_rms_n <= 0.5 * conv.steady_rms_n + tol;
+  t.chatter = c.moving || ha.steady_max_n <= 0.05;
+  t.chatter_conv = c.moving || ha.steady_max_n <= std::max(0.05, 1.01 * conv.steady_max_n);
+  return t;
+}
+
+SweepRow run_sweep_case(const SweepCase& c, const std::string& configs) {
+  SweepRow r;
+  r.c = c;
+  const CaseRun conv = run_one(configs + "/fig10_servo_conventional.yaml", c.name + "_conventional", c.sets());
+  const CaseRun ha = run_one(configs + "/fig10_servo_working.yaml", c.name + "_working", c.sets());
+  r.error = !conv.error.empty() ? conv.error : ha.error;
+  if (r.error.empty() && (conv.faulted || ha.faulted)) r.error = "fault: " + (conv.faulted ? conv.fault : ha.fault);
+  r.conv = conv.m;
+  r.ha = ha.m;
+  r.alpha1_span = span(ha.alpha[3]);
+  r.alpha2_max = ha.alpha[2].empty() ? kNaN : *std::max_element(ha.alpha[2].begin(), ha.alpha[2].end());
+  r.ok = judge(c, r.conv, r.ha);
+  return r;
+}
+
+}  // namespace pneuma::reproduce
