@@ -11,7 +11,8 @@
 //          M_d N·s²/m (>= 0); axis 0|1 (default 1 = θ_Y); direction ±1 (default +1);
 //          law measured|planned; length_unit m|mm (internal arithmetic only);
 //          mode working|paper — working (default): the element runs only in contact and
-//          restarts from rest at each contact (§4.2); paper: it runs on every tick with
+//          restarts from rest at each contact (§4.2), a dynamic element read at the end of
+//          the hold interval (as impedance.hammerstein); paper: it runs on every tick with
 //          F_e = F − F_r and contact only switches x_r.
 #include <stdexcept>
 

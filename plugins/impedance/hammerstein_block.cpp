@@ -6,41 +6,46 @@
 //   x_r as in eq. (7) (law measured|planned, as impedance.conventional)
 // mode paper: α(k) = Proj_21(α(k−1) − T Γ Ũᵀ s(k)), s(k) by eq. (20) exactly, Γ of eq. (26)
 //   by default, closed bounds of eq. (21), model and adaptation on every tick, Δx'(k) = C x_st(k).
-// mode working (default; issue 13, adaptive_law.hpp has the derivation):
-//   α(k) = Proj_S(k̂)(α(k−1) + T R (Ũᵀ dz(F_e) / ((1 + ‖Ũ‖²)(1 + (F_e/band)²)) − σ(α − α0)))
-//   in contact while F > touch; R = gamma_scale · diag(rates). The force error drives it:
-//   a positive F_e raises α1 (V and Δx' up, x_r backs off) and the gain α2, so α1 learns
-//   the surface's motion (a moving environment is tracked without the conventional
-//   controller's lag) and α2 the gain the contact allows. Δx'(k) = C x_st(k+1).
-//   Bounds (S(k̂)): |α1| <= alpha1_max; alpha2_min <= α2 <= min(alpha2_max, κ_max/k̂);
-//   α4, α3 keep dV/dF_e in (0, min(alpha2_max, κ_max/k̂)] for |F_e| <= error_range, so the
-//   map is monotone and the loop stiffness (dV/dF_e)·k̂ <= κ_max (loop_stiffness_max);
-//   k̂ is the one-tick contact stiffness ΔF/Δx measured online (second differences,
-//   reverse least squares: noise on F makes it larger, the bound tighter).
-//   Stability: (i) for α frozen in S the reduced loop ė = −(g k/K') V(e) is a sector-bounded
-//   first-order loop, exponentially stable, and sampled on a first-order inner loop of
-//   lag τ it stays stable while (1 − e^(−T/τ)) κ_max/K' < 2 (κ_max < 410 N/mm for
-//   τ = 20 ms, K' = 10 N/mm; the default 200 N/mm keeps a factor 2); with α1 the loop
-//   is a PI loop s² + c α2 s + c r1 (c = g k/K'), stable for all c, α2, r1 > 0;
-//   (ii) the step is bounded (|α̇i| <= r_i/2 + σ|α − α0|), so α varies slowly against the
-//   loop and the frozen-parameter argument carries over (slowly varying systems);
-//   (iii) the direction of the step is the gradient that makes
-//   W = ∫(f − F_r) dq + (g/2K') α̃ᵀR⁻¹α̃ non-increasing in the reduced loop;
-//   (iv) dead zone, σ-modification and projection bound α under noise and bias.
-//   Outside contact: element at rest, α1 back to α0's, α2…α4 reset or frozen (`outside`).
+// mode working (default; issue 13; adaptive_law.hpp has the derivation and the measurements):
+//   Law, per tick in contact, R = gamma_scale · diag(rates), e = F_e:
+//     α(k) = Proj_S(α(k−1) + T R (g(k) − σ (α − α0))),
+//     g = Ũᵀ dz(e)/(1 + ‖Ũ‖²), its α1 entry divided by 1 + (e/band)², while F > touch'
+//     = max(touch, 2 · dz width),
+//     minus ringing · h(e_fast) on α2 while α2 > α0's (e_fast: e less its `split` low-pass),
+//     dz with width max(dead_zone, noise_factor · σ̂), σ̂ the F noise measured online.
+//   A force above F_r raises α1 (V and Δx' up: x_r backs off) and α2: α1 is an integral
+//   state that learns the surface's motion (a moving surface is followed without the
+//   conventional controller's lag v·K'/g), α2 the gain. Δx'(k) = C x_st(k+1), the element's
+//   output at the end of the hold interval (read at its start, the fast element would
+//   answer a tick late: 16 % more impact on eq. 27's contact with the second-order servo).
+//   Bounds (S): |α1| <= alpha1_max; alpha2_min <= α2 <= alpha2_max; α4 >= 0 and α3, α4 keep
+//   dV/dF_e in (0, alpha2_max] for |F_e| <= error_range (monotone map, bounded gain).
+//   Stability: (i) for α frozen in S, the reduced loop (integrating inner loop of bandwidth
+//   g, fast element, monotone environment of local stiffness k) is the sector-bounded loop
+//   ė = −(g k/K') V(e), exponentially stable, and with α1 the PI loop s² + cα2 s + c r1/2
+//   (c = g k/K'), stable for every c, α2, r1 > 0; sampled on a first-order inner loop
+//   (1 − e^(−T/τ) per tick) it needs (1 − e^(−T/τ)) k · alpha2_max / K' < 2: k < 137 N/mm at
+//   the defaults, a contact three times the eq. 27 penalty's 100 N/mm at high frequency;
+//   (ii) the step is bounded, |α̇ᵢ| < rᵢ (1 + ringing + σ|αᵢ − α0ᵢ|), so α varies slowly
+//   against the loop and the frozen-parameter argument carries over (slowly varying
+//   systems); (iii) the gradient direction makes W = ∫(f − F_r) dq + (g/2K') α̃ᵀR⁻¹α̃
+//   non-increasing in the reduced loop with a surface at constant velocity; (iv) dead zone,
+//   touch gate and σ-modification bound α under noise and bias; the ringing term returns
+//   α2 to α0 (the conventional design) when the contact rings or bounces, where (i) fails.
+//   Outside contact: element at rest, α1 back to α0's (it held that contact's motion),
+//   α2…α4 reset (default) or frozen (`outside`).
 // Inputs:  as impedance.conventional (x_p, x double[2] m; force, force_ref N; contact bool).
 // Outputs: x_r double[2] m, dx m, force_error N, alpha double[4] [α4, α3, α2, α1] (the
-//          paper's panels (c)), stiffness N/m (k̂; 0 until measured in a contact).
+//          paper's panels (c)), force_noise N (σ̂; working).
 // Params:  K_d N/m, C_d N·s/m, M_d N·s²/m: K', C', M' > 0 (default the fast working element
 //          10 N/mm, 0.005 N·s/mm, 6.25e-7 N·s²/mm: ω_n = 4000 rad/s, ζ = 1, fast against a
 //          stiff contact's ≈ 300 rad/s resonance; the paper's is 1 N/mm, 1 N·s/mm, 1 N·s²/mm);
-//          length_unit m|mm (default mm); alpha0 [α4, α3, α2, α1] (default [0, 0, 1, 0]);
-//          paper: gamma_rule eq26|values, gamma [γ1 … γ4]; gamma_scale [0, 100] in working
-//          mode (0: no adaptation); working: rates [r4, r3, r2, r1] 1/s (default [0, 0, 10, 10]),
-//          dead_zone N (0.01; >= 3× the F/T noise std), band N (0.4), leak σ (0.01),
-//          touch N (0.05), alpha1_max N (2), alpha2_min (0.05), alpha2_max (3),
-//          alpha3_max 1/N (1), alpha4_max 1/N² (1), error_range N (10),
-//          loop_stiffness_max N/m (200 N/mm), stiffness_forget s (0.2),
+//          length_unit m|mm (default mm); alpha0 [α4, α3, α2, α1] (default [0, 0, 1, 0], in S);
+//          paper: gamma_rule eq26|values, gamma [γ1 … γ4]; gamma_scale >= 0, <= 100 in working
+//          mode (0: no adaptation); working: rates [r4, r3, r2, r1] 1/s [0, 1000] (default
+//          [0, 0, 30, 10]), dead_zone N (0), noise_factor (3), touch N (0.001), band N (0.4),
+//          leak σ (0.01), ringing (2), split s (20 ms), alpha1_max N (2), alpha2_min (0.05),
+//          alpha2_max (3), alpha3_max 1/N (1), alpha4_max 1/N² (1), error_range N (10),
 //          outside reset|freeze (reset); axis, direction, law, mode as impedance.conventional.
 #include <stdexcept>
 
@@ -62,7 +67,7 @@ WorkingLaw read_working_law(Config& c) {
   w.dead_zone_n = c.real("dead_zone", {.def = 0.0, .unit = "N", .min = 0.0, .max = 10.0,
                                        .doc = "working: no adaptation while |F_e| <= this (fixed part)"});
   w.noise_factor = c.real("noise_factor", {.def = 3.0, .min = 0.0, .max = 100.0,
-                                          .doc = "working: dead zone and touch >= this × the online F noise std"});
+                                          .doc = "working: dead zone >= this × the online F noise std (touch >= twice that)"});
   w.ringing = c.real("ringing", {.def = 2.0, .min = 0.0, .max = 100.0,
                                  .doc = "working: weight of the fast error pulling α2 back to alpha0's"});
   w.split_s = c.real("split", {.def = 0.02, .unit = "s", .min = 1e-4, .max = 10.0,
@@ -70,7 +75,7 @@ WorkingLaw read_working_law(Config& c) {
   w.band_n = c.real("band", {.def = 0.4, .unit = "N", .min = 1e-3, .max = 1e3,
                              .doc = "working: steps divided by 1 + (F_e/band)² (no wind-up on approach and impact)"});
   w.leak = c.real("leak", {.def = 0.01, .min = 0.0, .max = 10.0, .doc = "working: σ-modification towards alpha0"});
-  w.touch_n = c.real("touch", {.def = 0.05, .unit = "N", .min = 0.0, .max = 100.0,
+  w.touch_n = c.real("touch", {.def = 0.001, .unit = "N", .min = 0.0, .max = 100.0,
                                .doc = "working: adapt only while F > touch"});
   auto& b = w.bounds;
   b.alpha1_max = c.real("alpha1_max", {.def = 2.0, .unit = "N", .min = 0.0, .max = 1e3, .doc = "working: |α1| bound"});

@@ -60,7 +60,7 @@ StepResult HammersteinImpedance::step(double x_p, double x, double force, double
     }
     split_.update(r.fe, split_a_);
     in_contact_ = 1.0;
-    const bool touching = force > std::max(s_.law.touch_n, dz);  // else no error to learn from
+    const bool touching = force > std::max(s_.law.touch_n, 2.0 * dz);  // else no error to learn from
     alpha_ = project_working(working_step(alpha_, s_.alpha0, s_.law, split_, dz, touching, period_s_), s_.law.bounds);
     element_.advance(static_map(alpha_, r.fe));
     dx_prev_ = element_.output(0.0);

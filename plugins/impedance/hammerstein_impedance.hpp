@@ -4,14 +4,14 @@
 //   mode paper:   Δx'(k) = C x_st(k); α(k) = Proj_21(α(k−1) − T Γ Ũᵀ s(k)) with s(k) of
 //                 eq. (20) and Γ of eq. (26); V_e(k) = Ũ(k) α(k); x_st(k+1) = Ad x_st + Bd V_e;
 //                 model and adaptation run on every tick (contact only switches x_r);
-//   mode working: α(k) by adaptive_law.hpp (force-error gradient, projected onto the set
-//                 where the loop keeps its stability margin given the online stiffness k̂);
+//   mode working: α(k) by adaptive_law.hpp (the force error's gradient with its robust
+//                 modifications, projected onto a monotone map of bounded gain);
 //                 V_e(k) = Ũ(k) α(k); x_st(k+1) = Ad x_st(k) + Bd V_e(k); Δx'(k) = C x_st(k+1),
 //                 the element's output at the end of the hold interval (with the paper's
 //                 D = 0 read at its start, a fast element answers one tick late, and that
-//                 tick costs 15 % of impact on a stiff contact). Outside contact the element
+//                 tick costs 16 % of impact on eq. 27's contact with the second-order servo). Outside contact the element
 //                 restarts from rest, α1 returns to α0's (it holds the surface's motion of
-//                 that contact), α2…α4 are frozen or reset (`outside`), k̂ is forgotten.
+//                 that contact), α2…α4 are frozen or reset (`outside`).
 // K', C', M' > 0 in SI (N/m, N·s/m, N·s²/m); the law runs in settings.length_scale units,
 // which is what gives the paper's "K' = C' = M' = 1" (mm and N, DESIGN §4.6) its meaning.
 #pragma once
@@ -32,7 +32,7 @@ struct HammersteinSettings {
   ImpedanceSettings base;
   Vector4 alpha0 = Vector4(0.0, 0.0, 1.0, 0.0);
   Vector4 gamma = Vector4::Zero();  ///< diag Γ (γ1 … γ4), internal units (mode paper)
-  WorkingLaw law;                   ///< mode working; stiffnesses in internal units
+  WorkingLaw law;                   ///< mode working
   OutsideContact outside = OutsideContact::reset;
 };
 

@@ -3,8 +3,8 @@
 // past the surface at 8.6°, and stays), the force through sensors.ft with 0.05 N noise
 // per channel and the paper's 1 % gain error. α must not drift: its range and mean in the
 // last minute are those of the second (±0.05), and it stays clear of its bounds. With the
-// dead zone at 0 instead of 3σ̂ (noise_factor 0) α1 sits on its bound within a minute at
-// F_r = 0, where ‖F‖ of the noisy channels is never below the noise.
+// dead zone at 0 instead of 3σ̂ (noise_factor 0) α1 sits on its 2 N bound within a minute
+// at F_r = 0, where ‖F‖ of the noisy channels is never below the noise.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -79,6 +79,8 @@ TEST(GraphNoise, AlphaStaysBoundedWithoutDriftOverTenMinutesOfFtNoise) {
       EXPECT_LT(range(r, "imp.alpha[3]", 0, 600).hi, 1.0) << tag;   // |α1| <= 2 N is the bound
       EXPECT_GT(range(r, "imp.alpha[3]", 0, 600).lo, -1.0) << tag;
       EXPECT_LT(range(r, "imp.alpha[2]", 0, 600).hi, 2.0) << tag;   // α2 <= 3
+      // nothing touched but noise (F_r = 0: the end effector backs off until ‖F‖ is noise)
+      if (fr == 0.0) EXPECT_LT(range(r, "imp.alpha[3]", 60, 600).hi, 0.05) << tag;
       const Range sigma = range(r, "imp.force_noise", 300, 600);
       EXPECT_GT(sigma.mean, 0.02) << tag;  // the dead zone follows the noise it sees
       EXPECT_LT(sigma.mean, 0.1) << tag;

@@ -75,7 +75,7 @@ TEST(ReproVerdicts, Eq27MovingOnTheServo) {
   EXPECT_GT(p.m.max_force_n, 100.0);
   EXPECT_LT(c.m.max_force_n, 2.0);
   EXPECT_LT(w.m.max_force_n, 2.0);
-  EXPECT_LT(w.m.steady_rms_n, 0.5 * c.m.steady_rms_n);  // measured 0.023 vs 0.229 N
+  EXPECT_LT(w.m.steady_rms_n, 0.5 * c.m.steady_rms_n);  // measured 0.017 vs 0.229 N
   EXPECT_LE(w.m.impact_peak_n, c.m.impact_peak_n * 1.01 + 1e-3);
   double a1 = 0;
   for (double v : w.alpha[3]) a1 = std::max(a1, std::abs(v));

@@ -68,7 +68,7 @@ std::string stability_markdown() {
     const char* name;
     double k, c, m;
   };
-  for (const E e : {E{"paper: 1 N/mm, 1 N·s/mm, 1 N·s²/mm", 1, 1, 1}, E{"working: 10 N/mm, 0.06 N·s/mm, 1e-4 N·s²/mm", 10, 0.06, 1e-4}})
+  for (const E e : {E{"paper: 1 N/mm, 1 N·s/mm, 1 N·s²/mm", 1, 1, 1}, E{"working: 10 N/mm, 0.005 N·s/mm, 6.25e-7 N·s²/mm", 10, 0.005, 6.25e-7}})
     for (double g : {50.0, 1.0}) {
       const LoopMargin l = loop_margin(e.k, e.c, e.m, 1.0, 10.0, g);
       o << "| " << e.name << " | " << fmt(g) << " | " << fmt(l.ck_over_m) << " | " << fmt(l.loop_gain) << " | "
@@ -76,7 +76,14 @@ std::string stability_markdown() {
     }
   o << "\nThe paper's element is unstable in contact on any inner loop faster than g = 0.1 /s (a 10 s time "
        "constant); the adaptation then drives α2 towards the stable region (α2 < 0.002 on the servo), where the "
-       "element barely moves x_r and the force drifts: the α panels (c') show α2 collapsing.\n";
+       "element barely moves x_r and the force drifts: the α panels (c') show α2 collapsing.\n\n"
+       "The condition is necessary, not sufficient (issue 13): the earlier working element, K' = 10 N/mm, "
+       "C' = 0.06 N·s/mm, M' = 1e-4 N·s²/mm, passes it with a margin of 12 and still chattered at 42 Hz in the "
+       "eq. 27 environment with α held at α0, because its own resonance (316 rad/s, ζ = 0.95) sits on the "
+       "contact's (the 1 kg surface behind a 100 N/mm contact, ≈ 260–370 rad/s) and adds 90° of lag there. The "
+       "working element is now 4000 rad/s (ζ = 1), read at the end of each hold interval: with α held at α0 its "
+       "steady errors are the conventional controller's within 1 % on the servo, its impact peaks 8 % lower to 2 % "
+       "higher.\n";
   return o.str();
 }
 
@@ -156,7 +163,8 @@ std::string claims_markdown(const std::vector<CaseRun>& runs) {
     const CaseRun* c = find(runs, w.id.figure, "servo", "conventional", w.id.object);
     if (!c) continue;
     ++n;
-    const bool peak = no_higher(w.m.impact_peak_n, c->m.impact_peak_n);
+    // a peak below F_r is no impact (a lagging controller's first 0.5 s on a moving surface)
+    const bool peak = no_higher(w.m.impact_peak_n, std::max(c->m.impact_peak_n, w.sig.force_ref));
     const bool err = no_higher(w.m.steady_rms_n, c->m.steady_rms_n) || std::isnan(w.m.steady_rms_n);
     if (peak && err) ++ok;
     else
@@ -164,7 +172,8 @@ std::string claims_markdown(const std::vector<CaseRun>& runs) {
                     " N, RMS " + fmt(w.m.steady_rms_n) + " vs " + fmt(c->m.steady_rms_n) + " N);";
   }
   if (n > 0)
-    o << "| (issue 5) HA working no higher impact and steady RMS than conventional on the ideal servo | " << ok << " of "
+    o << "| (issue 5) HA working no higher impact (than max(conventional, F_r)) and steady RMS than conventional on "
+         "the ideal servo | " << ok << " of "
       << n << " cases" << (exceptions.empty() ? "" : "; exceptions:" + exceptions) << " | "
       << (ok == n ? "holds" : "does not hold everywhere") << " |\n";
   return o.str();

@@ -13,7 +13,7 @@
 //   chatter  fixed environments: HA steady max ≤ 0.05 N (the number), and
 //   chatter' HA steady max ≤ max(0.05 N, 1.01 · conventional's): where the stiffness
 //            modulation reaches its clip (amplitude 1) the conventional controller itself
-//            misses by 0.2–2.3 N, and so does every causal controller of this bandwidth.
+//            misses by 0.11–2.3 N (the working HA by 0.71× that, median).
 #pragma once
 
 #include <ostream>
