@@ -11,12 +11,6 @@ namespace pneuma::reproduce {
 
 namespace {
 
-std::ofstream open(const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  return f;
-}
-
 std::string csv_num(double v) {
   if (std::isnan(v)) return "";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -30,6 +24,12 @@ const char* controller_label(const std::string& c) {
 }
 
 }  // namespace
+
+std::ofstream open_output(const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  return f;
+}
 
 const char* trip_name(int reason) {
   switch (reason) {
@@ -50,7 +50,7 @@ std::string fmt(double v) {
 }
 
 void write_metrics_csv(const std::string& path, const std::vector<CaseRun>& runs) {
-  auto f = open(path);
+  auto f = open_output(path);
   f << "case,figure,plant,object,controller,force_ref_n,first_contact_s,impact_peak_n,max_force_n,steady_rms_n,"
        "steady_max_n,steady_window_s,settle_s,safety_hit,trip_s,trip_reason,faulted,alpha2_end,duration_s,wall_s,error\n";
   for (const auto& r : runs) {
@@ -67,7 +67,7 @@ void write_metrics_csv(const std::string& path, const std::vector<CaseRun>& runs
 
 void write_report(const std::string& path, const std::vector<CaseRun>& runs,
                   const std::map<std::string, FigureSpec>& figs, const ReportInfo& info) {
-  auto f = open(path);
+  auto f = open_output(path);
   char wall[64];
   std::snprintf(wall, sizeof wall, "%.1f s", info.wall_s);
   f << "# Reproduction of the paper's simulations and experiments\n\n"

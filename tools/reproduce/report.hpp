@@ -2,6 +2,7 @@
 // §4.6 stability numbers and the paper's claims with a verdict computed from the runs).
 #pragma once
 
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct ReportInfo {
   std::string plot_note;
 };
 
+/// A file to write; throws std::runtime_error naming it when it cannot be opened.
+std::ofstream open_output(const std::string& path);
 /// The supervisor's reason code as a word ("force", "angle", ...; "" for 0).
 const char* trip_name(int reason);
 /// "%.4g" or "—" for NaN, "inf" for an infinite value.

@@ -39,6 +39,14 @@ std::string default_configs() {
 
 using reproduce::parallel_for;
 
+// DIR, DIR/data, DIR/plots; false (and the reason on stderr) when they cannot be made.
+bool make_output_folders(const std::string& out) {
+  std::error_code ec;
+  for (const char* sub : {"", "/data", "/plots"}) fs::create_directories(out + sub, ec);
+  if (ec) std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
+  return !ec;
+}
+
 // pneuma reproduce --sweep: the HA against the conventional controller over the family.
 int run_sweep(const std::string& out, const std::string& configs, const std::string& only, unsigned jobs, bool bar,
               bool plots, bool list) {
@@ -53,12 +61,7 @@ int run_sweep(const std::string& out, const std::string& configs, const std::str
     for (const auto& c : cases) std::cout << c.name << "\n";
     return 0;
   }
-  std::error_code ec;
-  for (const char* sub : {"", "/data", "/plots"}) fs::create_directories(out + sub, ec);
-  if (ec) {
-    std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
-    return 1;
-  }
+  if (!make_output_folders(out)) return 1;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<reproduce::SweepRow> rows(cases.size());
   parallel_for(cases.size(), jobs, bar, "sweep", [&](std::size_t i) { rows[i] = reproduce::run_sweep_case(cases[i], configs); });
@@ -142,12 +145,7 @@ int cmd_reproduce(const Args& args) {
     for (const auto& id : ids) std::cout << id.name << "\n";
     return 0;
   }
-  std::error_code ec;
-  for (const char* sub : {"", "/data", "/plots"}) fs::create_directories(out + sub, ec);
-  if (ec) {
-    std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
-    return 1;
-  }
+  if (!make_output_folders(out)) return 1;
   const auto t0 = std::chrono::steady_clock::now();
 
   std::vector<reproduce::CaseRun> runs(ids.size());

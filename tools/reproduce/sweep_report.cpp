@@ -14,12 +14,6 @@ namespace pneuma::reproduce {
 
 namespace {
 
-std::ofstream open(const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  return f;
-}
-
 // Letters of the targets missed ("" when all are met; 'x' is the 0.05 N one alone).
 std::string missed(const SweepRow& r) {
   if (!r.error.empty()) return "error";
@@ -110,7 +104,7 @@ std::string sweep_summary_markdown(const std::vector<SweepRow>& rows) {
 }
 
 void write_sweep_csv(const std::string& path, const std::vector<SweepRow>& rows) {
-  auto f = open(path);
+  auto f = open_output(path);
   f << "case,cubic,moving,second_order,force_ref_n,k_cubic_n_mm3,mod_amplitude,mod_omega_rad_s,conv_impact_n,"
        "conv_rms_n,conv_max_n,ha_impact_n,ha_rms_n,ha_max_n,ha_alpha1_span,ha_alpha2_max,impact_ok,rms_ok,moving_ok,"
        "chatter_ok,chatter_conv_ok,error\n";
@@ -129,7 +123,7 @@ void write_sweep_csv(const std::string& path, const std::vector<SweepRow>& rows)
 
 std::string write_sweep_figure(const std::string& out_dir, const std::vector<SweepRow>& rows) {
   {
-    auto d = open(out_dir + "/data/sweep.dat");
+    auto d = open_output(out_dir + "/data/sweep.dat");
     d << "# conv_impact ha_impact conv_rms ha_rms group (0 linear fixed, 1 linear moving, 2 eq27 fixed, 3 eq27 moving)\n";
     for (const auto& r : rows) {
       if (!r.error.empty()) continue;
@@ -140,7 +134,7 @@ std::string write_sweep_figure(const std::string& out_dir, const std::vector<Swe
     }
   }
   const std::string script = "plots/sweep.gp";
-  auto g = open(out_dir + "/" + script);
+  auto g = open_output(out_dir + "/" + script);
   g << "# The sweep beyond the paper (written by pneuma reproduce --sweep; run in the output folder)\n"
        "set encoding utf8\nset datafile missing 'nan'\nset grid\nset logscale xy\nset key top left\n"
        "body = \"set multiplot layout 1,2 title 'Working HA against conventional impedance, ideal servo, case by case' "
