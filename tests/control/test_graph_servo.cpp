@@ -80,3 +80,21 @@ log: {signals: [sup.valves, sup.tripped, sup.reason, )");
   for (int i = 0; i < 8; ++i) EXPECT_EQ(r.column("sup.valves[" + std::to_string(i) + "]")[k], i % 2 == 1 ? 1.0 : 0.0);
   EXPECT_EQ(r.column("sup.tripped").back(), 1.0);  // latched; no reset given
 }
+
+TEST(GraphServo, HammersteinWorkingRejectsTheOldGammaScaleAndAnAlpha0OutsideItsBounds) {
+  // The normalised eq. 17 law needed gamma_scale 1e6; the force-error law's rates are in
+  // 1/s, so an old graph must fail loudly instead of adapting 1e6 times too fast.
+  const std::string g = config("servo_hammerstein.yaml");
+  auto first_error = [&](const std::string& from, const std::string& to) {
+    const auto d = pneuma::testing::check_yaml(with(g, from, to));
+    return d.empty() ? std::string() : d.front().str();
+  };
+  const std::string scale = first_error("outside: reset", "outside: reset\n      gamma_scale: 1e6");
+  EXPECT_NE(scale.find("gamma_scale"), std::string::npos) << scale;
+  EXPECT_NE(scale.find("<= 100"), std::string::npos) << scale;
+  const std::string a0 = first_error("alpha0: [0, 0, 1, 0]", "alpha0: [0, 0, 5, 0]");
+  EXPECT_NE(a0.find("alpha0"), std::string::npos) << a0;
+  EXPECT_EQ(first_error("outside: reset", "outside: reset\n      gamma_scale: 100"), "");
+  // mode paper keeps eq. 26's Γ and any scale
+  EXPECT_EQ(pneuma::testing::check_yaml(config("servo_hammerstein_paper.yaml")).size(), 0u);
+}
