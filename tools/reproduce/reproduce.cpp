@@ -49,9 +49,9 @@ bool make_output_folders(const std::string& out) {
 
 // pneuma reproduce --sweep: the HA against the conventional controller over the family.
 int run_sweep(const std::string& out, const std::string& configs, const std::string& only, unsigned jobs, bool bar,
-              bool plots, bool list) {
+              bool plots, bool list, bool outside) {
   std::vector<reproduce::SweepCase> cases;
-  for (const auto& c : reproduce::sweep_grid())
+  for (const auto& c : outside ? reproduce::sweep_outside() : reproduce::sweep_grid())
     if (fnmatch(only.c_str(), c.name.c_str(), 0) == 0) cases.push_back(c);
   if (cases.empty()) {
     std::cerr << "pneuma reproduce: no sweep case matches '" << only << "'\n";
@@ -101,7 +101,8 @@ int run_sweep(const std::string& out, const std::string& configs, const std::str
 
 int cmd_reproduce(const Args& args) {
   const char* usage =
-      "usage: pneuma reproduce [--sweep] [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots] [--list]";
+      "usage: pneuma reproduce [--sweep [--outside]] [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots] "
+      "[--list]";
   po::options_description o("options");
   o.add_options()("help,h", "show this help")("out,o", po::value<std::string>()->default_value("reproduction"),
                                                "output folder (created)")(
@@ -110,7 +111,9 @@ int cmd_reproduce(const Args& args) {
       "jobs,j", po::value<unsigned>()->default_value(0), "threads (0: one per core)")(
       "no-plots", "do not run gnuplot (data and scripts are still written)")("list", "print the case names and exit")(
       "sweep", "beyond the paper: the working HA against conventional over the environment family on the ideal "
-               "servo; prints the table, writes DIR/SWEEP.md, DIR/sweep.csv and DIR/sweep.png");
+               "servo; prints the table, writes DIR/SWEEP.md, DIR/sweep.csv and DIR/sweep.png")(
+      "outside", "with --sweep: the 80 cases outside the family instead (stiffer contacts, a lighter surface, a "
+                 "compliant servo, a faster surface)");
   po::variables_map vm;
   try {
     po::store(po::command_line_parser(args).options(o).run(), vm);
@@ -135,7 +138,8 @@ int cmd_reproduce(const Args& args) {
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
   const bool bar = isatty(STDERR_FILENO) != 0;
   if (vm.count("sweep"))
-    return run_sweep(out, configs, vm["only"].as<std::string>(), jobs, bar, !vm.count("no-plots"), vm.count("list"));
+    return run_sweep(out, configs, vm["only"].as<std::string>(), jobs, bar, !vm.count("no-plots"), vm.count("list"),
+                     vm.count("outside"));
   const auto ids = reproduce::discover_cases(configs, vm["only"].as<std::string>());
   if (ids.empty()) {
     std::cerr << "pneuma reproduce: no case in '" << configs << "' matches '" << vm["only"].as<std::string>() << "'\n";

@@ -49,6 +49,7 @@ std::vector<std::string> SweepCase::sets() const {
     s.push_back("blocks.servo.params.env_k_mod_amplitude=" + trim(mod_amplitude));
     s.push_back("blocks.servo.params.env_k_mod_omega=" + num(std::numbers::pi / mod_divisor));
   }
+  s.insert(s.end(), extra.begin(), extra.end());
   return s;
 }
 
@@ -76,6 +77,56 @@ std::vector<SweepCase> sweep_grid() {
               out.push_back(c);
             }
       }
+  return out;
+}
+
+std::vector<SweepCase> sweep_outside() {
+  struct V {
+    const char* tag;
+    const char* what;
+    bool cubic;
+    std::vector<double> frs;
+    std::vector<std::string> sets;
+  };
+  const std::string path_fast = "blocks.servo.params.env_path_omega=" + num(std::numbers::pi / 4);
+  const std::vector<V> variants = {
+      {"Ke30", "K_e 30 N/mm", false, {1, 5}, {"blocks.servo.params.env_k_linear=30N/mm"}},
+      {"Ke100", "K_e 100 N/mm", false, {1, 5}, {"blocks.servo.params.env_k_linear=100N/mm"}},
+      {"Ke200", "K_e 200 N/mm", false, {1, 5}, {"blocks.servo.params.env_k_linear=200N/mm"}},
+      {"K60", "K₃ 60 N/mm³", true, {1, 5, 10}, {"blocks.servo.params.env_k_cubic=60N/mm^3"}},
+      {"kc300", "300 N/mm contact", true, {1, 5, 10}, {"blocks.servo.params.env_contact_stiffness=300N/mm"}},
+      {"M0.2", "0.2 kg surface", true, {1, 5, 10}, {"blocks.servo.params.env_mass=0.2"}},
+      {"compliant", "compliant servo", true, {1, 5, 10}, {"blocks.servo.params.rigid=false"}},
+  };
+  std::vector<SweepCase> out;
+  for (bool second : {false, true})
+    for (bool moving : {false, true}) {
+      const std::string tail = std::string(moving ? "_moving" : "_fixed") + (second ? "_lag2" : "_lag1");
+      for (const V& v : variants)
+        for (double fr : v.frs) {
+          SweepCase c;
+          c.cubic = v.cubic;
+          c.moving = moving;
+          c.second_order = second;
+          c.force_ref = fr;
+          c.variant = v.what;
+          c.extra = v.sets;
+          c.name = std::string("out_") + v.tag + (v.cubic ? "_eq27" : "_lin") + tail + "_F" + trim(fr);
+          out.push_back(c);
+        }
+      if (!moving) continue;
+      for (bool cubic : {false, true}) {
+        SweepCase c;
+        c.cubic = cubic;
+        c.moving = true;
+        c.second_order = second;
+        c.force_ref = 3;
+        c.variant = "surface at π/4 rad/s";
+        c.extra = {path_fast};
+        c.name = std::string("out_fast") + (cubic ? "_eq27" : "_lin") + tail + "_F3";
+        out.push_back(c);
+      }
+    }
   return out;
 }
 

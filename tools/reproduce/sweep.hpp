@@ -31,12 +31,18 @@ struct SweepCase {
   double k_cubic = 15.0;       ///< N/mm³
   double mod_amplitude = 1.0;  ///< a of K(t) = max(floor, 1 + a sin ω t)
   int mod_divisor = 10;        ///< ω = π / divisor rad/s
+  std::string variant;             ///< outside the family: what differs ("" in the grid)
+  std::vector<std::string> extra;  ///< its overrides, after the grid's
   /// The --set overrides of the pair's graphs.
   std::vector<std::string> sets() const;
 };
 
 /// The family: 2 responses × 2 paths × 5 F_r × (1 linear + 3 K₃ × 7 modulations).
 std::vector<SweepCase> sweep_grid();
+/// Cases outside it (--outside): linear K_e 30, 100, 200 N/mm (F_r 1, 5); eq. 27 with
+/// K₃ = 60 N/mm³, a 0.2 kg surface, a 300 N/mm contact, a compliant servo (F_r 1, 5, 10);
+/// a surface twice as fast (π/4 rad/s, F_r 3), linear and eq. 27; both responses and paths.
+std::vector<SweepCase> sweep_outside();
 
 struct SweepTargets {
   bool impact = false, rms = false, moving = false, chatter = false, chatter_conv = false;

@@ -27,8 +27,8 @@ std::string missed(const SweepRow& r) {
 }
 
 std::string family(const SweepRow& r) {
-  return std::string(r.c.cubic ? "eq. 27" : "linear") + (r.c.moving ? ", moving" : ", fixed") +
-         (r.c.second_order ? ", 2nd-order lag" : ", 1st-order lag");
+  return (r.c.variant.empty() ? "" : r.c.variant + ": ") + std::string(r.c.cubic ? "eq. 27" : "linear") +
+         (r.c.moving ? ", moving" : ", fixed") + (r.c.second_order ? ", 2nd-order lag" : ", 1st-order lag");
 }
 
 double ratio(double a, double b) { return (a + 1e-4) / (b + 1e-4); }  // 0.1 mN floor: both may be 1e-12
