@@ -117,8 +117,8 @@ inline Contact contact(const Run& r, double force_ref) {
 /// Overrides that put the working HA of configs/paper/ctrl/ha_working.yaml in wrist_base.yaml.
 inline std::vector<std::string> hammerstein() {
   return {"blocks.imp.type=impedance.hammerstein", "imp.mode=working", "imp.length_unit=mm", "imp.K_d=10N/mm",
-          "imp.C_d=0.06N*s/mm", "imp.M_d=1e-4N*s^2/mm", "imp.gamma_rule=eq26", "imp.gamma_scale=1e6",
-          "imp.outside=freeze"};
+          "imp.C_d=0.005N*s/mm", "imp.M_d=6.25e-7N*s^2/mm", "imp.alpha0=[0, 0, 1, 0]", "imp.rates=[0, 0, 30, 10]",
+          "imp.outside=reset"};
 }
 
 inline const char* kContactLog =
