@@ -1,6 +1,6 @@
 # Paper Fig. 16 (experiment, F_r = 5 N), contact object: plastic box (hand-held);
 # on the pneumatic wrist, HA controller, working reading.
-include: [base/wrist_experiment.yaml, ctrl/ha_working.yaml]
+include: [base/wrist_experiment.yaml, ctrl/ha_working_wrist.yaml]
 blocks:
   imp: {inputs: {force_ref: 5}}
   wrist: {params: {env: plastic_box}}

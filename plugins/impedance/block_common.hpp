@@ -2,8 +2,15 @@
 // and the common ports. Ports carry SI (m, N); x_p, x and x_r are arc lengths s = R θ
 // per axis [s_X, s_Y] (DESIGN.md §4.10, from kinematics.forward); the contact acts
 // along one axis, the other passes x_r = x_p through.
+// Leaving contact (working mode): eq. 7 switches x_r from x − Δx' to x_p, which after a
+// surface was lost (the judger's F_r = 0 release) can lie far beyond it; x_r then returns
+// to the plan at no more than exit_speed (bumpless transfer), so that a surface that is
+// still there is met at that speed rather than under a position step. After an ordinary
+// exit (the plan retreating) the gap is a fraction of a millimetre and closes in a few ms.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -19,6 +26,9 @@ struct ImpedancePorts {
   Input<bool> contact;
   Output<double> x_r, dx, force_error;
   int axis = 1;
+  double exit_step_m = 0.0;  ///< exit_speed · period; 0: x_r = x_p at once (mode paper)
+  /// [offset of x_r from x_p (m), in contact last tick, x_r last tick (m)]: the exit blend
+  std::array<double, 3> exit{};
 
   void declare(Config& c) {
     c.input("x_p", x_p, {.size = 2, .unit = "m", .doc = "planned arc lengths [s_X, s_Y] (R θ_p)"});
@@ -29,11 +39,23 @@ struct ImpedancePorts {
     c.output("x_r", x_r, {.size = 2, .unit = "m", .doc = "reference arc lengths for the inner loop"});
     c.output("dx", dx, {.unit = "m", .doc = "position correction Δx' along the contact axis"});
     c.output("force_error", force_error, {.unit = "N", .doc = "F_e = F − F_r"});
+    c.state("exit_blend", exit, "x_r − x_p after contact (m), in contact last tick, x_r last tick (m)");
   }
-  void write(const StepResult& r) noexcept {
+  void reset() noexcept { exit.fill(0.0); }
+  void write(const StepResult& r, bool in_contact) noexcept {
+    double xr = r.x_r;
+    if (in_contact || exit_step_m <= 0.0) {
+      exit[0] = 0.0;
+    } else {
+      if (exit[1] != 0.0) exit[0] = exit[2] - r.x_r;  // the jump eq. 7 makes at the exit
+      exit[0] -= std::clamp(exit[0], -exit_step_m, exit_step_m);
+      xr += exit[0];
+    }
+    exit[1] = in_contact ? 1.0 : 0.0;
+    exit[2] = xr;
     x_r[0] = x_p[0];
     x_r[1] = x_p[1];
-    x_r[axis] = r.x_r;
+    x_r[axis] = xr;
     dx = r.dx;
     force_error = r.fe;
   }
@@ -55,6 +77,9 @@ inline ImpedanceSettings read_settings(Config& c, ImpedancePorts& ports, const c
   s.direction = static_cast<double>(c.integer(
       "direction", {.def = 1, .min = -1, .max = 1, .doc = "+1: pushing along +s raises F; −1: along −s"}));
   if (s.direction == 0.0) c.error("parameter 'direction' must be +1 or -1");
+  const double exit_speed = c.real("exit_speed", {.def = 0.01, .unit = "m/s", .min = 0.0, .max = 10.0,
+                                                  .doc = "working: how fast x_r may return to the plan after contact (0: at once)"});
+  ports.exit_step_m = s.mode == Mode::working ? exit_speed * c.period_s() : 0.0;
   s.length_scale = c.choice("length_unit", {.def = default_unit, .choices = {"m", "mm"},
                                             .doc = "length unit of the internal arithmetic (ports stay SI)"}) == "mm"
                        ? 1000.0
@@ -68,7 +93,7 @@ void step_on_ports(Model& model, ImpedancePorts& p, double& dx_m) {
   const int a = p.axis;
   const StepResult r = model.step(p.x_p[a], p.x[a], *p.force, *p.force_ref, *p.contact);
   dx_m = r.dx;
-  p.write(r);
+  p.write(r, *p.contact);
 }
 
 /// Hot-swap from an impedance controller of another type (one without the state entry

@@ -13,7 +13,9 @@
 //          mode working|paper — working (default): the element runs only in contact and
 //          restarts from rest at each contact (§4.2), a dynamic element read at the end of
 //          the hold interval (as impedance.hammerstein); paper: it runs on every tick with
-//          F_e = F − F_r and contact only switches x_r.
+//          F_e = F − F_r and contact only switches x_r;
+//          exit_speed m/s (working, default 10 mm/s): after contact x_r returns to the plan
+//          at most this fast (block_common.hpp), 0 for at once.
 #include <stdexcept>
 
 #include "block_common.hpp"
@@ -42,6 +44,7 @@ class ConventionalBlock final : public Block {
   }
   void activate() override {
     model_.reset();
+    ports_.reset();
     dx_m_ = 0.0;
   }
   void step(const Tick&) override { step_on_ports(model_, ports_, dx_m_); }

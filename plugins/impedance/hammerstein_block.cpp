@@ -46,7 +46,8 @@
 //          [0, 0, 30, 10]), dead_zone N (0), noise_factor (3), touch N (0.001), band N (0.4),
 //          leak σ (0.01), ringing (2), split s (20 ms), alpha1_max N (2), alpha2_min (0.05),
 //          alpha2_max (3), alpha3_max 1/N (1), alpha4_max 1/N² (1), error_range N (10),
-//          outside reset|freeze (reset); axis, direction, law, mode as impedance.conventional.
+//          outside reset|freeze (reset); axis, direction, law, mode, exit_speed as
+//          impedance.conventional.
 #include <stdexcept>
 
 #include "block_common.hpp"
@@ -136,6 +137,7 @@ class HammersteinBlock final : public Block {
   }
   void activate() override {
     model_.reset();
+    ports_.reset();
     dx_m_ = 0.0;
   }
   void step(const Tick&) override {

@@ -16,7 +16,7 @@
 //   (co-contraction p̄); p_min 0.2 bar, p_max 3.8 bar gauge; feedforward model (nominal, not
 //   the plant's): inertia kg·m² 1.5e-3, viscous N·m·s/rad 0.02, coulomb N·m 0.02,
 //   friction_speed rad/s 0.2, braid_friction 0.2 (2/3 of the plant's 0.3: a friction that
-//   vanishes at contact must not be over-compensated), contact_fade s 40 ms, exit_blend s 1, mass kg 0.3, com m 60 mm,
+//   vanishes at contact must not be over-compensated), contact_fade s 40 ms, mass kg 0.3, com m 60 mm,
 //   gravity m/s²[3] (0, 0, −9.81), lever m 100 mm, alpha0, eps_max, r0, precontraction,
 //   l0 m[4], r_x, r_y as plant.wrist.
 #include <algorithm>
@@ -70,8 +70,6 @@ class AngleBlock final : public Block {
                                                  .doc = "dry friction is linear below this speed"});
     p.contact_fade = c.real("contact_fade", {.def = p.contact_fade, .unit = "s", .min = 0.0, .max = 1.0,
                                              .doc = "time constant of the motion feedforward's fade at contact"});
-    p.exit_blend = c.real("exit_blend", {.def = p.exit_blend, .unit = "s", .min = 0.0, .max = 10.0,
-                                         .doc = "time constant of θ_r's return to the plan when contact ends"});
     mass_ = c.real("mass", {.def = 0.3, .unit = "kg", .min = 0.0, .max = 10.0, .doc = "moving mass (gravity feedforward)"});
     com_ = c.real("com", {.def = 0.06, .unit = "m", .min = 0.0, .max = 1.0, .doc = "its distance from the joint"});
     const auto gv = c.reals("gravity", {.def = std::vector<double>{0.0, 0.0, -9.81}, .unit = "m/s^2", .min = -20.0,

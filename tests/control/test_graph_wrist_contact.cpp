@@ -90,7 +90,7 @@ TEST(GraphWristContact, TheSameGainsHoldTheFixedEnvironmentUnderThePlantVariants
 TEST(GraphWristContact, AtZeroForceTheJudgerLetsAWristThatFallsAwayGoInsteadOfTripping) {
   // F_r = 0 keeps x_r = x − Δx' on the wrist: a wrist pushed off by an impact or a moving
   // surface would be followed to the end stop (the supervisor's angle trip on main before
-  // issue 12). The judger lets it go; the plan brings it back (θ_r blended over 1 s).
+  // issue 12). The judger lets it go; the plan brings it back (x_r returns at exit_speed).
   const std::vector<std::vector<std::string>> cases = {{"wrist.env=paper_fixed"},
                                                        {"wrist.env=paper_moving"},
                                                        {"wrist.env=paper_eq27_moving"},

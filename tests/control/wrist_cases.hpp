@@ -114,10 +114,10 @@ inline Contact contact(const Run& r, double force_ref) {
   return c;
 }
 
-/// Overrides that put the working HA of configs/paper/ctrl/ha_working.yaml in wrist_base.yaml.
+/// Overrides that put the working HA of configs/paper/ctrl/ha_working_wrist.yaml in wrist_base.yaml.
 inline std::vector<std::string> hammerstein() {
   return {"blocks.imp.type=impedance.hammerstein", "imp.mode=working", "imp.length_unit=mm", "imp.K_d=10N/mm",
-          "imp.C_d=0.005N*s/mm", "imp.M_d=6.25e-7N*s^2/mm", "imp.alpha0=[0, 0, 1, 0]", "imp.rates=[0, 0, 30, 10]",
+          "imp.C_d=0.005N*s/mm", "imp.M_d=6.25e-7N*s^2/mm", "imp.alpha0=[0, 0, 1, 0]", "imp.rates=[0, 0, 30, 3]",
           "imp.outside=reset"};
 }
 

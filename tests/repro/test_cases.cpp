@@ -30,16 +30,20 @@ TEST(ReproCases, NamesParse) {
   EXPECT_FALSE(parse_case_name("servo", id));
 }
 
-TEST(ReproCases, EveryFigureHasEveryControllerOnBothPlantsAndTheGlobSelects) {
+TEST(ReproCases, EveryFigureHasEveryControllerOnEveryPlantAndTheGlobSelects) {
   const auto all = discover_cases(kDir, "*");
   std::map<std::string, std::set<std::string>> by_group;
   for (const auto& c : all) by_group[c.group()].insert(c.object + "/" + c.controller);
-  EXPECT_EQ(by_group.size(), 22u);  // figs 4–11 and 14–16, servo and wrist
+  // figs 4–11 and 14–16 on the servo, the wrist (cascade) and the wrist with the paper's
+  // inner loop (wristmfac: conventional and working HA only)
+  EXPECT_EQ(by_group.size(), 33u);
   for (const auto& [g, s] : by_group) {
     const bool experiment = g.rfind("fig1", 0) == 0 && g[4] >= '4';
-    EXPECT_EQ(s.size(), experiment ? 9u : 4u) << g;  // 3 objects × 3, or 4 controllers
+    const bool mfac = g.find("_wristmfac") != std::string::npos;
+    EXPECT_EQ(s.size(), (experiment ? 3u : 1u) * (mfac ? 2u : (experiment ? 3u : 4u))) << g;
   }
-  EXPECT_EQ(all.size(), 16u * 4 + 6u * 9);
+  EXPECT_EQ(all.size(), 16u * 4 + 6u * 9 + 8u * 2 + 3u * 6);
+  EXPECT_EQ(discover_cases(kDir, "fig06_wristmfac_*").size(), 2u);
   EXPECT_EQ(discover_cases(kDir, "fig06_servo_*").size(), 4u);
   EXPECT_EQ(discover_cases(kDir, "fig1[456]_wrist_tong_*").size(), 9u);
   EXPECT_THROW(discover_cases(kDir + "/nope", "*"), std::runtime_error);

@@ -97,16 +97,22 @@ TEST(ReproVerdicts, ExperimentOnTheServoHaWorkingBeatsConventional) {
   EXPECT_TRUE(p.m.safety_hit);
 }
 
-// On the pneumatic wrist nothing of the paper is reproduced; guard what the report says:
-// with F_r = 3 N the working HA neither trips nor holds the force (errors of newtons, the
-// contact bounces), and with F_r = 0 the latched judger lets x_r follow x until the angle
-// limit trips.
+// On the pneumatic wrist (issue 12's cascade) both measured-law controllers hold the
+// contact: steady errors of tenths of a newton at F_r = 3 N, no trip, and at F_r = 0 the
+// judger lets a wrist that drifts off go instead of following it to the angle limit. The
+// paper's inner loop (the wristmfac rows) bounces with errors of newtons.
 TEST(ReproVerdicts, WristAsReported) {
-  const CaseRun w = run("fig06_wrist_working");
-  EXPECT_FALSE(w.m.safety_hit);
-  EXPECT_LT(w.m.max_force_n, 30.0);
-  EXPECT_GT(w.m.steady_rms_n, 1.0);
-  const CaseRun z = run("fig04_wrist_working", 5.0);
-  EXPECT_TRUE(z.m.safety_hit);
-  EXPECT_EQ(z.m.trip_reason, 3);  // angle
+  for (const char* c : {"fig06_wrist_working", "fig06_wrist_conventional"}) {
+    const CaseRun w = run(c);
+    EXPECT_FALSE(w.m.safety_hit) << c;
+    EXPECT_LT(w.m.steady_rms_n, 0.2) << c;
+    EXPECT_LT(w.m.steady_max_n, 0.5) << c;
+  }
+  for (const char* c : {"fig04_wrist_working", "fig11_wrist_working", "fig04_wrist_conventional"}) {
+    const CaseRun z = run(c);
+    EXPECT_FALSE(z.m.safety_hit) << c;
+    EXPECT_LT(z.m.max_force_n, 5.0) << c;
+  }
+  const CaseRun m = run("fig06_wristmfac_working");
+  EXPECT_GT(m.m.steady_rms_n, 1.0);
 }

@@ -50,7 +50,7 @@ bool parse_case_name(const std::string& stem, CaseId& out) {
   if (parts[0].size() != 5 || parts[0].rfind("fig", 0) != 0 || !std::isdigit(static_cast<unsigned char>(parts[0][3])) ||
       !std::isdigit(static_cast<unsigned char>(parts[0][4])))
     return false;
-  if (parts[1] != "servo" && parts[1] != "wrist") return false;
+  if (parts[1] != "servo" && parts[1] != "wrist" && parts[1] != "wristmfac") return false;
   const std::string& ctrl = parts.back();
   if (ctrl != "conventional" && ctrl != "planned" && ctrl != "working" && ctrl != "paper") return false;
   out.name = stem;

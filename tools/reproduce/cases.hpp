@@ -17,7 +17,7 @@ struct CaseId {
   std::string name;        ///< file stem, e.g. fig14_servo_ball_working
   std::string file;        ///< path of the graph
   std::string figure;      ///< fig14
-  std::string plant;       ///< servo | wrist
+  std::string plant;       ///< servo | wrist (cascade) | wristmfac (the paper's inner loop)
   std::string object;      ///< ball | box | tong, empty for the simulations
   std::string controller;  ///< conventional | planned (eq. 7 as x_p − Δx') | working | paper
   std::string group() const { return figure + "_" + plant; }

@@ -87,16 +87,24 @@ std::string stability_markdown() {
   return o.str();
 }
 
+namespace {
+std::string plant_label(const std::string& plant) {
+  if (plant == "wrist") return "wrist (cascade inner loop)";
+  if (plant == "wristmfac") return "wrist (the paper's PSA-MFAC inner loop)";
+  return plant;
+}
+}  // namespace
+
 std::string claims_markdown(const std::vector<CaseRun>& runs) {
   std::ostringstream o;
   o << "| claim (paper) | measured | verdict |\n|---|---|---|\n";
   // 1. tracking error ≈ 0.001 N with a fixed environment
-  for (const char* plant : {"servo", "wrist"}) {
+  for (const char* plant : {"servo", "wrist", "wristmfac"}) {
     const double w = worst(pick(runs, {"fig04", "fig06", "fig08"}, plant, "working"), steady_max);
     const double p = worst(pick(runs, {"fig04", "fig06", "fig08"}, plant, "paper"), steady_max);
     const double c = worst(pick(runs, {"fig04", "fig06", "fig08"}, plant, "conventional"), steady_max);
     if (std::isnan(w) && std::isnan(p)) continue;
-    o << "| HA tracking error ≈ 0.001 N, fixed environment (Figs. 4, 6, 8), " << plant << " | steady max error: "
+    o << "| HA tracking error ≈ 0.001 N, fixed environment (Figs. 4, 6, 8), " << plant_label(plant) << " | steady max error: "
       << "HA working " << fmt(w) << " N, HA as printed " << fmt(p) << " N, conventional " << fmt(c) << " N | "
       << (p <= 0.002 ? "reproduced"
           : w <= 0.002 ? "reproduced only under the working reading (fast element, DESIGN §4.6); the printed HA fails"
@@ -104,7 +112,7 @@ std::string claims_markdown(const std::vector<CaseRun>& runs) {
       << " |\n";
   }
   // 2. lower impact peaks than conventional
-  for (const char* plant : {"servo", "wrist"}) {
+  for (const char* plant : {"servo", "wrist", "wristmfac"}) {
     int lower = 0, equal = 0, higher = 0, lower_planned = 0, n = 0;
     for (const char* f : {"fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"}) {
       const CaseRun* w = find(runs, f, plant, "working");
@@ -119,7 +127,7 @@ std::string claims_markdown(const std::vector<CaseRun>& runs) {
       if (p && a < 0.9 * p->m.impact_peak_n) ++lower_planned;
     }
     if (n == 0) continue;
-    o << "| HA lowers the impact peak against conventional (Figs. 4–11), " << plant << " | HA working vs conventional "
+    o << "| HA lowers the impact peak against conventional (Figs. 4–11), " << plant_label(plant) << " | HA working vs conventional "
       << "(x_r = x − Δx'): lower in " << lower << ", equal (±1 %) in " << equal << ", higher in " << higher << " of " << n
       << "; vs the planned reading (x_r = x_p − Δx'): lower in " << lower_planned << " of " << n << " | "
       << (lower == n ? "reproduced"
@@ -129,14 +137,14 @@ std::string claims_markdown(const std::vector<CaseRun>& runs) {
       << " |\n";
   }
   // 3. conventional above 100 N in the eq. 27 moving case
-  for (const char* plant : {"servo", "wrist"}) {
+  for (const char* plant : {"servo", "wrist", "wristmfac"}) {
     const CaseRun* c = find(runs, "fig11", plant, "conventional");
     const CaseRun* p = find(runs, "fig11", plant, "planned");
     const CaseRun* w = find(runs, "fig11", plant, "working");
     if (!c && !p) continue;
     const double mc = c ? c->m.max_force_n : kNaN, mp = p ? p->m.max_force_n : kNaN;
     const double mw = w ? w->m.max_force_n : kNaN;
-    o << "| conventional above 100 N in the eq. 27 moving case (Fig. 11), HA restricts it, " << plant << " | max F: "
+    o << "| conventional above 100 N in the eq. 27 moving case (Fig. 11), HA restricts it, " << plant_label(plant) << " | max F: "
       << "conventional " << fmt(mc) << " N, planned reading " << fmt(mp) << " N, HA working " << fmt(mw) << " N | "
       << (mc > 100 && mw < 100 ? "reproduced"
           : mp > 100 && mw < 100 ? "reproduced only under the planned reading of eq. 7"
@@ -144,12 +152,12 @@ std::string claims_markdown(const std::vector<CaseRun>& runs) {
       << ((p && p->m.safety_hit) || (c && c->m.safety_hit) ? " (the supervisor tripped)" : "") << " |\n";
   }
   // 4. experiment: HA ±0.5 N, conventional up to 4 N
-  for (const char* plant : {"servo", "wrist"}) {
+  for (const char* plant : {"servo", "wrist", "wristmfac"}) {
     const double w = worst(pick(runs, {"fig14", "fig15"}, plant, "working", true), steady_max);
     const double c = worst(pick(runs, {"fig14", "fig15"}, plant, "conventional", true), steady_max);
     const double p = worst(pick(runs, {"fig14", "fig15"}, plant, "paper", true), steady_max);
     if (std::isnan(w) && std::isnan(c)) continue;
-    o << "| experiment: HA error ≈ ±0.5 N (Figs. 14–15), conventional up to 4 N (Fig. 15c), " << plant
+    o << "| experiment: HA error ≈ ±0.5 N (Figs. 14–15), conventional up to 4 N (Fig. 15c), " << plant_label(plant)
       << " | steady max error: HA working " << fmt(w) << " N, HA as printed " << fmt(p) << " N, conventional (K_d = "
       << "1.5 N/mm) " << fmt(c) << " N | "
       << (w <= 0.5 ? "reproduced" : w < 0.7 * c ? "not reproduced (HA clearly better than conventional, but far from ±0.5 N)" : "not reproduced")

@@ -146,7 +146,9 @@ std::string figure_title(const std::string& figure, const std::string& plant, do
   const auto it = env.find(figure);
   std::string t = "Fig. " + std::to_string(std::stoi(figure.substr(3))) + ": F_r = " + num(fr) + " N, " +
                   (it == env.end() ? std::string("?") : it->second);
-  return t + (plant == "servo" ? ", ideal position servo" : ", pneumatic wrist (PSA-MFAC)");
+  return t + (plant == "servo"   ? ", ideal position servo"
+                : plant == "wrist" ? ", pneumatic wrist (cascade inner loop)"
+                                   : ", pneumatic wrist (the paper's PSA-MFAC loop)");
 }
 
 std::string write_figure_script(const std::string& out_dir, const FigureSpec& f) {

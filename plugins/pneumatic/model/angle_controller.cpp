@@ -11,21 +11,14 @@ void AxisController::configure(const AngleLoopParams& p, const model::Antagonist
   pair_ = pair;
   a_d_ = -std::expm1(-2.0 * std::numbers::pi * p.derivative_hz * p.tick_s);
   a_fade_ = p.contact_fade > 0.0 ? -std::expm1(-p.tick_s / p.contact_fade) : 1.0;
-  a_exit_ = p.exit_blend > 0.0 ? -std::expm1(-p.tick_s / p.exit_blend) : 1.0;
   reset();
 }
 
 void AxisController::reset() { s_.fill(0.0); }
 
-AxisCommand AxisController::step(double theta_in, double theta, double gravity_torque, bool contact) noexcept {
+AxisCommand AxisController::step(double theta_ref, double theta, double gravity_torque, bool contact) noexcept {
   const PidGains& g = contact ? p_.contact : p_.free;
   const double t = p_.tick_s;
-  // Leaving contact, θ_r jumps from θ − Δx'/R back to the plan; blend from where it was.
-  if (s_[kStarted] != 0.0 && !contact && s_[kWasContact] != 0.0) s_[kExit] = s_[kRefPrev] - theta_in;
-  s_[kExit] = contact ? 0.0 : s_[kExit] * (1.0 - a_exit_);
-  const double theta_ref = theta_in + s_[kExit];
-  s_[kRefPrev] = theta_ref;
-  s_[kWasContact] = contact ? 1.0 : 0.0;
   const double e = theta_ref - theta;
   if (s_[kStarted] == 0.0) {
     s_[kPos] = theta_ref;

@@ -15,10 +15,6 @@
 // equilibrium under τ_ff + τ_fb, so the muscles' own elasticity (their stiffness grows with
 // the co-contraction p̄) pulls the joint towards θ_r at once, without waiting for a
 // pressure to change; the feedback adds what the model misses (friction, the contact).
-// Leaving contact: θ_r = θ − Δx'/R jumps back to the plan (eq. 7's other branch), which after
-// the surface was lost can lie far beyond it; the reference used is the plan plus an
-// offset that starts at the jump and decays with exit_blend, so the wrist goes back to
-// the plan, and into a surface that is still there, at a speed of (jump)/exit_blend.
 // Anti-windup: the integral runs only while |e| < i_band (a large error is a transient the
 // pressures are still slewing through, not a bias), is held while the pressures are
 // saturated in the direction the error pushes, and |K_i ∫e| ≤ i_limit.
@@ -60,7 +56,6 @@ struct AngleLoopParams {
   double coulomb = 0.02;         ///< joint dry friction, N·m
   double friction_speed = 0.2;   ///< ω_s: dry friction is linear below this speed, rad/s
   double contact_fade = 0.04;    ///< s: the motion feedforward fades out over this once contact starts
-  double exit_blend = 1.0;       ///< s: θ_r blends from its last contact value to the plan over this
   double p_mean = 2e5, p_min = 0.2e5, p_max = 3.3e5;  ///< gauge, Pa
 };
 
@@ -76,16 +71,15 @@ class AxisController {
   /// gravity_torque: τ_g at θ_r on this axis (N·m, positive raises θ).
   AxisCommand step(double theta_ref, double theta, double gravity_torque, bool contact) noexcept;
   /// The state as plain doubles (hot-swap handover, inspection).
-  enum Index { kPos, kVel, kDe, kEPrev, kIntegral, kMotion, kExit, kRefPrev, kWasContact, kStarted, kStateSize };
+  enum Index { kPos, kVel, kDe, kEPrev, kIntegral, kMotion, kStarted, kStateSize };
   std::span<double> state() noexcept { return s_; }
   double integral() const noexcept { return s_[kIntegral]; }
 
  private:
   AngleLoopParams p_;
   model::AntagonistPair pair_;
-  double a_d_ = 1.0, a_fade_ = 1.0, a_exit_ = 1.0;
-  std::array<double, kStateSize> s_{};  ///< reference filter θ, θ̇; filtered ė; e(k−1); K_i∫e; motion feedforward;
-                                        ///< exit blend offset; θ_r used last; in contact last; started
+  double a_d_ = 1.0, a_fade_ = 1.0;
+  std::array<double, kStateSize> s_{};  ///< reference filter θ, θ̇; filtered ė; e(k−1); K_i∫e; motion feedforward; started
 };
 
 }  // namespace pneuma::pneumatic

@@ -1,0 +1,9 @@
+# The paper's inner loop on the simulated pneumatic wrist, kept as a row of the
+# reproduction: configs/control/wrist_mfac.yaml (PSA-MFAC on complementary PWM) with
+# everything else as base/wrist.yaml.
+include: [../../control/wrist_mfac.yaml]
+duration: 30s
+blocks:
+  imp: {inputs: {force_ref: 0}}
+log: {signals: [plan.theta, wrist.theta, wrist.force, ft.force, wrist.in_contact, wrist.x_env, judge.contact,
+                imp, mfac.u, pwm.switches, wrist.air, sup.tripped, sup.reason]}

@@ -1,0 +1,6 @@
+# Paper §V (Figs. 14–16) on the paper's inner loop (base/wrist_mfac.yaml), as
+# base/wrist_experiment.yaml does on the cascade.
+include: [wrist_mfac.yaml]
+duration: 20s
+blocks:
+  plan: {params: {shape: square, amplitude: 15deg, offset: 15deg, omega: 1.5707963267948966, duty: 50}}
