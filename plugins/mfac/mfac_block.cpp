@@ -1,5 +1,13 @@
 // mfac.psa — PSA-MFAC inner position loop, eq. (23)–(25), one loop per joint axis.
 //
+// Two plants it drives on the wrist, with the law unchanged:
+//   the paper's reading (configs/control/wrist_mfac.yaml): u → valve_pwm.antagonist →
+//     complementary PWM; every period fills or vents each muscle, so the chambers integrate
+//     u and the incremental law on top makes a relay (a ±5° limit cycle near 3 Hz);
+//   over the cascade (wrist_mfac_cascade.yaml): u → pneumatic.differential → a differential
+//     pressure reference that pneumatic.pressure holds, so u → θ is the pair's stiffness, a
+//     fast static map; ρ φ̂/(λ + φ̂²) is then sized to that map's gain (ρ = 0.005, λ = 10).
+//
 // One SISO loop per axis (θ_X, θ_Y), not per muscle: the antagonist PWM (valve_pwm.
 // antagonist) turns one command per axis into complementary duties for the two muscles of
 // the pair, and the pair moves one angle; two loops on one angle would fight each other,
