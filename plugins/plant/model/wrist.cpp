@@ -44,9 +44,10 @@ void WristModel::reset() {
 std::array<double, 4> WristModel::lengths(const State& x) const {
   std::array<double, 4> l{};
   const double r[2] = {p_.geometry.r_x_m, p_.geometry.r_y_m};
+  const double sn[2] = {std::sin(x[0]), std::sin(x[1])}, cs[2] = {std::cos(x[0]), std::cos(x[1])};
   for (int i = 0; i < 4; ++i) {
     const int a = i / 2;
-    l[i] = muscle_length(std::sin(x[a]), std::cos(x[a]), r[a], p_.geometry.l0_m[i], i % 2 == 0 ? 1.0 : -1.0).length_m;
+    l[i] = muscle_length(sn[a], cs[a], r[a], p_.geometry.l0_m[i], i % 2 == 0 ? 1.0 : -1.0).length_m;
   }
   return l;
 }
@@ -79,9 +80,11 @@ WristModel::State WristModel::derivative(const State& x, const Valves& open, con
     const double fric = m.friction * m.area_m2 * std::max(0.0, pg) * sat(ldot * inv_slip_length_[a]);
     const double tension = std::max(0.0, m.force(eps, pg) + fric);
     tau[a] -= tension * ml.dl_dtheta_m;
-    const double v = m.volume(eps);
-    dx[4 + i] = chamber_.dpdt(x[4 + i], v, m.dvolume_deps(eps) * eps_dot, open[2 * i], open[2 * i + 1]);
-    if (open[2 * i]) air += chamber_.inlet.mass_flow(chamber_.supply_pa, x[4 + i]);
+    // the chamber (model/chamber.hpp) with its inlet's flow kept: it is also the supply's
+    const double m_in = open[2 * i] ? chamber_.inlet.mass_flow(chamber_.supply_pa, x[4 + i]) : 0.0;
+    const double m_out = open[2 * i + 1] ? chamber_.exhaust.mass_flow(x[4 + i], chamber_.atmosphere_pa) : 0.0;
+    dx[4 + i] = chamber_.dpdt_flow(x[4 + i], m.volume(eps), m.dvolume_deps(eps) * eps_dot, m_in - m_out);
+    air += m_in;
   }
   dx[10] = air;
 
@@ -114,11 +117,14 @@ WristModel::Valves WristModel::valve_states() {
 
 void WristModel::advance(const Valves& command, int substeps) {
   for (int k = 0; k < 8; ++k) timing_[k].command(command[k], n_);
+  // sin and cos once per tick; the substeps' angles stay close to the tick's (sincos_near)
+  const Vec2 tick_th = x_.segment<2>(0);
+  const SinCos tick_base[2] = {{std::sin(tick_th[0]), std::cos(tick_th[0])}, {std::sin(tick_th[1]), std::cos(tick_th[1])}};
   for (int s = 0; s < substeps; ++s) {
     const Valves open = valve_states();
     env_.set_time((static_cast<double>(n_) + 0.5) * h_);
     const Vec2 th0 = x_.segment<2>(0);
-    const SinCos base[2] = {{std::sin(th0[0]), std::cos(th0[0])}, {std::sin(th0[1]), std::cos(th0[1])}};
+    const SinCos base[2] = {sincos_near(th0[0], tick_th[0], tick_base[0]), sincos_near(th0[1], tick_th[1], tick_base[1])};
     const State k1 = derivative(x_, open, th0, base);
     const State k2 = derivative(x_ + (0.5 * h_) * k1, open, th0, base);
     const State k3 = derivative(x_ + (0.5 * h_) * k2, open, th0, base);

@@ -49,9 +49,12 @@ struct Chamber {
 
   /// dp/dt [Pa/s] for chamber pressure p, volume V, volume rate V̇.
   double dpdt(double p_pa, double v_m3, double vdot_m3s, bool inlet_open, bool exhaust_open) const {
-    const double m = mass_flow(p_pa, inlet_open, exhaust_open);
-    const double n = m > 0.0 ? n_fill : n_exhaust;
-    return n * (rt * m - p_pa * vdot_m3s) / v_m3;
+    return dpdt_flow(p_pa, v_m3, vdot_m3s, mass_flow(p_pa, inlet_open, exhaust_open));
+  }
+  /// The same for a given net mass flow m into the chamber [kg/s].
+  double dpdt_flow(double p_pa, double v_m3, double vdot_m3s, double m_kg_s) const {
+    const double n = m_kg_s > 0.0 ? n_fill : n_exhaust;
+    return n * (rt * m_kg_s - p_pa * vdot_m3s) / v_m3;
   }
 };
 
