@@ -22,6 +22,8 @@ add_library(pneuma_core STATIC
   src/files.cpp
   src/yaml_tree.cpp
   src/units.cpp
+  src/port_units.cpp
+  src/durations.cpp
   src/graph_spec.cpp
   src/config_impl.cpp
   src/schedule.cpp

@@ -32,6 +32,7 @@ add_dependencies(test_realtime pneuma_test pneuma)
 # each other). The two core sources are compiled into the test with TSan themselves.
 if(NOT PNEUMA_SANITIZE)
   add_executable(test_tsan test_tsan.cpp ${PROJECT_SOURCE_DIR}/core/src/logger.cpp ${PROJECT_SOURCE_DIR}/core/src/units.cpp
+                 ${PROJECT_SOURCE_DIR}/core/src/durations.cpp
                  ${PROJECT_SOURCE_DIR}/core/src/files.cpp)
   target_include_directories(test_tsan PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
   target_link_libraries(test_tsan PRIVATE GTest::gtest GTest::gtest_main Threads::Threads yaml-cpp Boost::headers)
