@@ -26,6 +26,7 @@ add_library(pneuma_core STATIC
   src/durations.cpp
   src/graph_spec.cpp
   src/config_impl.cpp
+  src/config_relations.cpp
   src/schedule.cpp
   src/graph_build.cpp
   src/graph.cpp

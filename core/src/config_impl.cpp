@@ -1,10 +1,10 @@
 #include "config_impl.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
-#include "pneuma/core/units.hpp"
 #include "pneuma/plugin.hpp"
 
 namespace pneuma::detail {
@@ -18,10 +18,30 @@ std::string num(double v) {
   return b;
 }
 
-std::string range_str(double lo, double hi) {
-  if (std::isinf(lo) && std::isinf(hi)) return "";
-  return "[" + num(lo) + ", " + num(hi) + "]";
-}
+// The interval a value must lie in: the stricter of each pair of bounds.
+struct Bounds {
+  double lo, hi;
+  bool lo_open, hi_open;
+  Bounds(double min, double max, double above, double below)
+      : lo(above >= min ? above : min),
+        hi(below <= max ? below : max),
+        lo_open(above >= min || std::isinf(lo)),
+        hi_open(below <= max || std::isinf(hi)) {}
+  bool contains(double x) const { return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi); }
+  bool unbounded() const { return std::isinf(lo) && std::isinf(hi); }
+  /// "(0, 1]", "[0, inf)"; "" when unbounded.
+  std::string str() const {
+    if (unbounded()) return "";
+    return (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
+  }
+  /// A value inside, for a parameter the graph did not give (or gave wrongly).
+  double inside() const {
+    if (std::isfinite(lo) && std::isfinite(hi)) return lo_open || hi_open ? 0.5 * (lo + hi) : lo;
+    if (std::isfinite(lo)) return lo_open ? lo + std::max(1.0, std::abs(lo)) : lo;
+    if (std::isfinite(hi)) return hi_open ? hi - std::max(1.0, std::abs(hi)) : hi;
+    return 0.0;
+  }
+};
 
 std::string list_str(const std::vector<std::string>& v) {
   std::string s;
@@ -70,37 +90,51 @@ std::uint64_t ConfigImpl::seed() const {
   return detail::mix(detail::fnv1a(inst_.name.c_str()), graph_seed_ * 0x9E3779B97F4A7C15ull + 1);
 }
 
+std::optional<Unit> ConfigImpl::declared_unit(std::string_view param, const std::string& unit) {
+  if (unit.empty()) return Unit{};
+  std::string why;
+  auto u = parse_unit(unit, why);
+  if (!u)
+    error("parameter '" + std::string(param) + "' declares unit '" + unit + "', which pneuma cannot read: " + why);
+  return u;
+}
+
+void ConfigImpl::remember(const YNode* given, std::span<const double> values, bool ok) {
+  seen_.push_back({inst_.params.size() - 1, seen_values_.size(), values.size(), given, ok});
+  seen_values_.insert(seen_values_.end(), values.begin(), values.end());
+}
+
 double ConfigImpl::real(std::string_view name, const Real& spec) {
-  record(name, "real", spec.unit, spec.def ? num(*spec.def) : "", range_str(spec.min, spec.max), spec.doc, !spec.def);
+  const Bounds b(spec.min, spec.max, spec.above, spec.below);
+  record(name, "real", spec.unit, spec.def ? num(*spec.def) : "", b.str(), spec.doc, !spec.def);
   const YNode* v = value(name);
-  double fallback = spec.def.value_or(std::isfinite(spec.min) ? spec.min : (std::isfinite(spec.max) ? spec.max : 0.0));
-  if (v == nullptr || describing_) {
-    if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "'" +
-                                         (spec.unit.empty() ? "" : " (in " + spec.unit + ")") +
-                                         (spec.doc.empty() ? "" : ": " + spec.doc));
-    return fallback;
-  }
-  if (!v->is_scalar()) {
-    bad(*v, name, std::string("expected a number") + (spec.unit.empty() ? "" : " in " + spec.unit) + ", found " +
-                      v->type_name());
-    return fallback;
+  double x = spec.def.value_or(b.inside());
+  const auto unit = declared_unit(name, spec.unit);
+  const std::string in_unit = spec.unit.empty() ? "" : " in " + spec.unit;
+  bool ok = unit.has_value();
+  if (!ok || v == nullptr || describing_) {
+    if (ok && !spec.def && !describing_)
+      error("missing required parameter '" + std::string(name) + "'" +
+            (spec.unit.empty() ? "" : " (in " + spec.unit + ")") + (spec.doc.empty() ? "" : ": " + spec.doc));
+    remember(nullptr, {&x, 1}, ok && (spec.def || describing_));
+    return x;
   }
   std::string why;
-  auto x = convert_to(v->scalar, spec.unit, why);
-  if (!x) {
+  if (!v->is_scalar()) {
+    bad(*v, name, "expected a number" + in_unit + ", found " + v->type_name());
+  } else if (const auto got = convert_to(v->scalar, *unit, spec.unit, why); !got) {
     bad(*v, name, why + ", got '" + v->scalar + "'");
-    return fallback;
+  } else if (!std::isfinite(*got)) {
+    bad(*v, name, "value " + v->scalar + " is not a finite number" + in_unit);
+  } else if (!b.contains(*got)) {
+    bad(*v, name, "value " + v->scalar + " is out of range " + b.str() + (spec.unit.empty() ? "" : " " + spec.unit));
+  } else {
+    x = *got;
+    remember(v, {&x, 1}, true);
+    return x;
   }
-  if (!std::isfinite(*x)) {
-    bad(*v, name, "value " + v->scalar + " is not a finite number" + (spec.unit.empty() ? "" : " in " + spec.unit));
-    return fallback;
-  }
-  if (*x < spec.min || *x > spec.max) {
-    bad(*v, name, "value " + v->scalar + " is out of range " + range_str(spec.min, spec.max) +
-                      (spec.unit.empty() ? "" : " " + spec.unit));
-    return fallback;
-  }
-  return *x;
+  remember(v, {&x, 1}, false);
+  return x;
 }
 
 std::int64_t ConfigImpl::integer(std::string_view name, const Integer& spec) {
@@ -111,22 +145,24 @@ std::int64_t ConfigImpl::integer(std::string_view name, const Integer& spec) {
                                  : "";
   record(name, "integer", "", spec.def ? std::to_string(*spec.def) : "", range, spec.doc, !spec.def);
   const YNode* v = value(name);
-  std::int64_t fallback = spec.def.value_or(lo ? spec.min : 0);
+  const std::int64_t fallback = spec.def.value_or(lo ? spec.min : 0);
+  std::int64_t x = fallback;
+  bool ok = spec.def || describing_;
   if (v == nullptr || describing_) {
     if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "' (an integer)");
-    return fallback;
+  } else {
+    const auto& s = v->scalar;
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+    ok = v->is_scalar() && ec == std::errc() && p == s.data() + s.size();
+    if (!ok)
+      bad(*v, name, "expected an integer, got '" + (v->is_scalar() ? s : std::string(v->type_name())) + "'");
+    else if (x < spec.min || x > spec.max)
+      bad(*v, name, "value " + s + " is out of range " + range);
+    ok = ok && x >= spec.min && x <= spec.max;
+    if (!ok) x = fallback;
   }
-  std::int64_t x = 0;
-  const auto& s = v->scalar;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-  if (!v->is_scalar() || ec != std::errc() || p != s.data() + s.size()) {
-    bad(*v, name, "expected an integer, got '" + (v->is_scalar() ? s : std::string(v->type_name())) + "'");
-    return fallback;
-  }
-  if (x < spec.min || x > spec.max) {
-    bad(*v, name, "value " + s + " is out of range " + range);
-    return fallback;
-  }
+  const double d = static_cast<double>(x);
+  remember(describing_ ? nullptr : v, {&d, 1}, ok);
   return x;
 }
 
@@ -169,40 +205,39 @@ std::vector<double> ConfigImpl::reals(std::string_view name, const Reals& spec) 
     def += "]";
   }
   std::string kind = spec.size ? "real[" + std::to_string(spec.size) + "]" : "real[]";
-  record(name, kind, spec.unit, def, range_str(spec.min, spec.max), spec.doc, !spec.def);
+  const Bounds b(spec.min, spec.max, spec.above, spec.below);
+  record(name, kind, spec.unit, def, b.str(), spec.doc, !spec.def);
   const YNode* v = value(name);
-  std::vector<double> fallback = spec.def.value_or(std::vector<double>(spec.size ? spec.size : 1, 0.0));
-  if (v == nullptr || describing_) {
-    if (!spec.def && !describing_) error("missing required parameter '" + std::string(name) + "' (a list of numbers)");
+  std::vector<double> fallback = spec.def.value_or(std::vector<double>(spec.size ? spec.size : 1, b.inside()));
+  const auto unit = declared_unit(name, spec.unit);
+  auto refuse = [&](const YNode& at, const std::string& msg) {
+    bad(at, name, msg);
+    remember(v, fallback, false);
+    return fallback;
+  };
+  if (!unit || v == nullptr || describing_) {
+    if (unit && !spec.def && !describing_)
+      error("missing required parameter '" + std::string(name) + "' (a list of numbers)");
+    remember(nullptr, fallback, unit && (spec.def || describing_));
     return fallback;
   }
-  if (!v->is_seq()) {
-    bad(*v, name, "expected a list of numbers such as [1, 2, 3], found " + std::string(v->type_name()));
-    return fallback;
-  }
-  if ((spec.size && v->seq.size() != spec.size) || v->seq.empty()) {
-    bad(*v, name, "expected " + (spec.size ? std::to_string(spec.size) : std::string("at least one")) +
-                      " numbers, got " + std::to_string(v->seq.size()));
-    return fallback;
-  }
+  if (!v->is_seq())
+    return refuse(*v, "expected a list of numbers such as [1, 2, 3], found " + std::string(v->type_name()));
+  if ((spec.size && v->seq.size() != spec.size) || v->seq.empty())
+    return refuse(*v, "expected " + (spec.size ? std::to_string(spec.size) : std::string("at least one")) +
+                          " numbers, got " + std::to_string(v->seq.size()));
   std::vector<double> out;
   for (const auto& e : v->seq) {
     std::string why;
-    auto x = e.is_scalar() ? convert_to(e.scalar, spec.unit, why) : std::nullopt;
-    if (!x) {
-      bad(e, name, (why.empty() ? std::string("expected a number") : why) + ", got '" + e.scalar + "'");
-      return fallback;
-    }
-    if (!std::isfinite(*x)) {
-      bad(e, name, "element " + e.scalar + " is not a finite number");
-      return fallback;
-    }
-    if (*x < spec.min || *x > spec.max) {
-      bad(e, name, "element " + e.scalar + " is out of range " + range_str(spec.min, spec.max));
-      return fallback;
-    }
+    auto x = e.is_scalar() ? convert_to(e.scalar, *unit, spec.unit, why) : std::nullopt;
+    if (!x) return refuse(e, (why.empty() ? std::string("expected a number") : why) + ", got '" + e.scalar + "'");
+    if (!std::isfinite(*x)) return refuse(e, "element " + e.scalar + " is not a finite number");
+    if (!b.contains(*x))
+      return refuse(e,
+                    "element " + e.scalar + " is out of range " + b.str() + (spec.unit.empty() ? "" : " " + spec.unit));
     out.push_back(*x);
   }
+  remember(v, out, true);
   return out;
 }
 
@@ -228,6 +263,9 @@ void ConfigImpl::declare_input(std::string_view name, Kind kind, const PortDoc& 
   for (const auto& p : inputs_)
     if (p.name == name) return error("declares input '" + std::string(name) + "' twice");
   if (doc.size == 0) return error("input '" + std::string(name) + "' has size 0");
+  if (std::string why; !check_port_unit(doc.unit, doc.size, why))
+    return error("input '" + std::string(name) + "' declares unit '" + doc.unit +
+                 "', which pneuma cannot read: " + why);
   PortInfo p;
   p.name = std::string(name);
   p.type = {kind, doc.size};
@@ -241,6 +279,9 @@ void ConfigImpl::declare_output(std::string_view name, Kind kind, const OutputDo
   for (const auto& o : outputs_)
     if (o.info.name == name) return error("declares output '" + std::string(name) + "' twice");
   if (doc.size == 0) return error("output '" + std::string(name) + "' has size 0");
+  if (std::string why; !check_port_unit(doc.unit, doc.size, why))
+    return error("output '" + std::string(name) + "' declares unit '" + doc.unit +
+                 "', which pneuma cannot read: " + why);
   OutputDecl o;
   o.info.name = std::string(name);
   o.info.type = {kind, doc.size};

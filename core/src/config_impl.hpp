@@ -8,6 +8,7 @@
 #include "pneuma/block.hpp"
 #include "pneuma/core/diagnostics.hpp"
 #include "pneuma/core/graph.hpp"
+#include "pneuma/core/units.hpp"
 #include "pneuma/core/yaml_tree.hpp"
 
 namespace pneuma::detail {
@@ -46,8 +47,20 @@ class ConfigImpl final : public Config {
  protected:
   void declare_input(std::string_view name, Kind kind, const PortDoc& doc, void* port) override;
   void declare_output(std::string_view name, Kind kind, const OutputDoc& doc, void* port) override;
+  void declare_relation(std::string_view relation, std::string_view why) override;  // config_relations.cpp
 
  private:
+  /// A numeric parameter read so far, for relations: its values in the canonical unit.
+  struct Seen {
+    std::size_t param;         ///< index into inst_.params (name, unit)
+    std::size_t first, count;  ///< into seen_values_
+    const YNode* given;        ///< the graph's value, or null for the default
+    bool ok;                   ///< false when the value was refused (relations then stay quiet)
+  };
+  void remember(const YNode* given, std::span<const double> values, bool ok);
+  const Seen* seen(std::string_view name) const;
+  std::optional<Unit> declared_unit(std::string_view param, const std::string& unit);
+
   const YNode* value(std::string_view name);
   std::string where(std::string_view param) const;
   void record(std::string_view name, std::string kind, std::string unit, std::string def, std::string range,
@@ -64,6 +77,8 @@ class ConfigImpl final : public Config {
   std::set<std::string, std::less<>> consumed_;
   std::vector<PortInfo> inputs_;
   std::vector<OutputDecl> outputs_;
+  std::vector<Seen> seen_;
+  std::vector<double> seen_values_;
 };
 
 }  // namespace pneuma::detail

@@ -26,6 +26,7 @@ TypeDescription describe_type(const PluginLibrary& lib, const BlockType& type) {
   }
   if (!diags.empty()) d.error = diags.list().front().message;
   d.params = inst.params;
+  d.relations = inst.relations;
   d.inputs = inst.inputs;
   d.outputs = inst.outputs;
   d.uses_update = inst.uses_update;
@@ -67,6 +68,10 @@ void print_description(std::ostream& os, const TypeDescription& d) {
     if (!p.range.empty()) os << "  range " << p.range;
     os << "\n";
     if (!p.doc.empty()) os << "        " << p.doc << "\n";
+  }
+  if (!d.relations.empty()) {
+    os << "  relations:\n";
+    for (const auto& r : d.relations) os << "    " << r << "\n";
   }
   if (d.drives_actuators) os << "  drives actuators: goes to its safe state on a fault\n";
 }

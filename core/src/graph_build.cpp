@@ -227,9 +227,15 @@ class GraphBuilder {
       bool ok = elems[i]->is_scalar();
       if (in.type.kind == Kind::real) {
         std::string why;
-        auto x = ok ? convert_to(s, in.unit, why) : std::nullopt;
+        auto x =
+            ok ? convert_to(s, element_unit(in.unit, in.type.size, static_cast<std::uint32_t>(i)), why) : std::nullopt;
         if (x && !std::isfinite(*x)) {  // it would fault at t = 0
           d_.error(elems[i]->loc, who + " (" + to_string(in.type) + "): '" + s + "' is not a finite number");
+          return false;
+        }
+        if (!x && ok && parse_quantity(s)) {  // a number, in a unit the port does not take
+          d_.error(elems[i]->loc, who + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
+                                      "): " + why + ", got '" + s + "'");
           return false;
         }
         ok = x.has_value();
@@ -307,6 +313,15 @@ class GraphBuilder {
                              to_string(st) + (st.kind == in.type.kind && ref->elem < 0 && st.size > 1 && in.type.size == 1
                                                   ? "; select an element with " + v->scalar + "[i]"
                                                   : ""));
+        continue;
+      }
+      if (const std::string why = unit_conflict(port->unit, port->type.size, ref->elem, in.unit, in.type.size);
+          !why.empty()) {
+        const std::string_view out_unit =
+            ref->elem >= 0 ? element_unit(port->unit, port->type.size, static_cast<std::uint32_t>(ref->elem))
+                           : port->unit;
+        d_.error(v->loc, "unit mismatch: '" + v->scalar + "' [" + std::string(out_unit) + "] feeds '" + inst.name +
+                             "." + in.name + "' [" + in.unit + "]: " + why);
         continue;
       }
       in.src_block = static_cast<int>(src - g_.blocks_.begin());

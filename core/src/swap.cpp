@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "pneuma/core/files.hpp"
+#include "pneuma/core/units.hpp"
 
 #include "build_detail.hpp"
 #include "schedule.hpp"
@@ -181,6 +182,16 @@ std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const st
     if (o == current->inputs.end()) return refuse("input '" + p.name + "' (" + to_string(p.type) + ") is not connected in the graph");
     if (!(o->type == p.type))
       return refuse("input '" + p.name + "' is " + to_string(p.type) + " in the new block, " + to_string(o->type) + " in the graph");
+    const PortInfo* src =
+        o->src_block >= 0
+            ? &blocks_[static_cast<std::size_t>(o->src_block)].outputs[static_cast<std::size_t>(o->src_port)]
+            : nullptr;
+    // a constant was converted to the old input's unit
+    const std::string why = src ? unit_conflict(src->unit, src->type.size, o->src_elem, p.unit, p.type.size)
+                                : unit_conflict(o->unit, o->type.size, -1, p.unit, p.type.size);
+    if (!why.empty())
+      return refuse("input '" + p.name + "' [" + p.unit + "] would read '" + o->source + "' [" +
+                    (src ? src->unit : o->unit) + "]: " + why);
     p.source = o->source;
     p.loc = o->loc;
     p.src_block = o->src_block;
@@ -200,6 +211,14 @@ std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const st
     if (n == in.outputs.end()) return refuse("output '" + o.name + "' (" + to_string(o.type) + ") of '" + block + "' is missing");
     if (!(n->type == o.type))
       return refuse("output '" + o.name + "' is " + to_string(n->type) + " in the new block, " + to_string(o.type) + " in the graph");
+    const auto port = static_cast<int>(&o - current->outputs.data());
+    for (const auto& b : blocks_)
+      for (const auto& i : b.inputs)
+        if (i.src_block == static_cast<int>(plan->block_index) && i.src_port == port)
+          if (const std::string why = unit_conflict(n->unit, n->type.size, i.src_elem, i.unit, i.type.size);
+              !why.empty())
+            return refuse("output '" + o.name + "' [" + n->unit + "] feeds '" + b.name + "." + i.name + "' [" + i.unit +
+                          "]: " + why);
   }
   for (auto& p : in.outputs) {
     auto o = std::find_if(current->outputs.begin(), current->outputs.end(), [&](const PortInfo& q) { return q.name == p.name; });

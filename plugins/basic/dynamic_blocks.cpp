@@ -48,7 +48,7 @@ class Delay final : public Block {
 class LowPass final : public Block {
  public:
   void configure(Config& c) override {
-    const double tau = c.real("tau", {.def = 0.01, .unit = "s", .min = 1e-9, .doc = "time constant"});
+    const double tau = c.real("tau", {.def = 0.01, .unit = "s", .above = 0.0, .doc = "time constant"});
     init_ = c.real("initial", {.def = 0.0, .doc = "initial output"});
     a_ = std::exp(-c.period_s() / tau);
     const auto n = size_param(c);

@@ -105,7 +105,7 @@ class Saturation final : public Block {
   void configure(Config& c) override {
     lo_ = c.real("lower", {.def = -1.0, .doc = "lower limit"});
     hi_ = c.real("upper", {.def = 1.0, .doc = "upper limit"});
-    if (lo_ > hi_) c.error("lower limit " + std::to_string(lo_) + " is above upper limit " + std::to_string(hi_));
+    c.require("lower <= upper");
     const auto n = size_param(c);
     c.input("u", u_, {.size = n});
     c.output("y", y_, {.size = n});

@@ -95,7 +95,7 @@ class Chirp final : public Block {
     a_ = c.real("amplitude", {.def = 1.0});
     f0_ = c.real("f0", {.def = 0.1, .unit = "Hz", .min = 0.0, .doc = "start frequency"});
     f1_ = c.real("f1", {.def = 10.0, .unit = "Hz", .min = 0.0, .doc = "end frequency"});
-    T_ = c.real("duration", {.def = 10.0, .unit = "s", .min = 1e-9, .doc = "sweep time"});
+    T_ = c.real("duration", {.def = 10.0, .unit = "s", .above = 0.0, .doc = "sweep time"});
     c.output("y", y_);
   }
   void step(const Tick& tk) override {

@@ -13,7 +13,7 @@ namespace {
 class ForwardBlock final : public Block {
  public:
   void configure(Config& c) override {
-    lever_ = c.real("lever", {.def = 0.1, .unit = "m", .min = 1e-6, .doc = "joint to end effector, R"});
+    lever_ = c.real("lever", {.def = 0.1, .unit = "m", .above = 0.0, .doc = "joint to end effector, R"});
     c.input("theta", theta_, {.size = 2, .unit = "rad", .doc = "[θ_X, θ_Y]"});
     c.output("x_ee", x_ee_, {.size = 3, .unit = "m", .doc = "end-effector position"});
     c.output("s", s_, {.size = 2, .unit = "m", .doc = "arc lengths R θ"});

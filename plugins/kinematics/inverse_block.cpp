@@ -6,7 +6,7 @@
 //   mode paper: the single printed r in the cross terms.
 // Inputs:  s double[2] m (inverse) or x double[3] m (inverse_position).
 // Outputs: theta double[2] rad, length double[4] m (L1 … L4).
-// Params:  lever m (default 100 mm); r_x, r_y m (default 25 mm); l0 double[4] m
+// Params:  lever m (> 0, default 100 mm); r_x, r_y m (default 25 mm); l0 double[4] m
 //          (default 170 mm each: the plant's defaults, not in the paper); mode
 //          working|paper; r m (paper only, default 25 mm).
 #include "blocks.hpp"
@@ -32,7 +32,7 @@ MuscleGeometry read_geometry(Config& c) {
 class InverseArcBlock final : public Block {
  public:
   void configure(Config& c) override {
-    lever_ = c.real("lever", {.def = 0.1, .unit = "m", .min = 1e-6, .doc = "joint to end effector, R"});
+    lever_ = c.real("lever", {.def = 0.1, .unit = "m", .above = 0.0, .doc = "joint to end effector, R"});
     g_ = read_geometry(c);
     c.input("s", s_, {.size = 2, .unit = "m", .doc = "arc lengths [s_X, s_Y]"});
     c.output("theta", theta_, {.size = 2, .unit = "rad", .doc = "[θ_X, θ_Y]"});

@@ -14,9 +14,9 @@
 // Params:  mode working|paper; y_unit rad|deg (the unit the law sees; the paper's gains
 //          are for an unstated unit); eta (0, 1] = 1, mu > 0 = 1, rho (0, 1] = 0.1,
 //          lambda > 0 = 0.1, ve = 1 (paper §IV); phi0 != 0 (φ̂(1), default 1); epsilon
-//          (reset threshold, 1e-5); u_min, u_max (default −1, 1); adapt_gain >= 0
-//          (working, default 0: fixed parameters); eta_min, rho_min, mu_min, mu_max,
-//          lambda_min, lambda_max, ve_max (working bounds).
+//          (reset threshold, 1e-5); u_min < u_max (default −1, 1); adapt_gain >= 0
+//          (working, default 0: fixed parameters); working bounds eta_min, rho_min (0, 1],
+//          0 < mu_min <= mu_max, 0 < lambda_min <= lambda_max, ve_max >= 0.
 #include <array>
 #include <numbers>
 
@@ -39,27 +39,28 @@ class MfacBlock final : public Block {
     scale_ = c.choice("y_unit", {.def = "rad", .choices = {"rad", "deg"}, .doc = "unit of y in the law"}) == "deg"
                  ? 180.0 / std::numbers::pi
                  : 1.0;
-    p.eta = c.real("eta", {.def = 1.0, .min = 0.0, .max = 1.0, .doc = "η(0), step of eq. 23"});
-    p.mu = c.real("mu", {.def = 1.0, .min = 0.0, .doc = "μ(0) > 0, eq. 23"});
-    p.rho = c.real("rho", {.def = 0.1, .min = 0.0, .max = 1.0, .doc = "ρ(0), step of eq. 24"});
-    p.lambda = c.real("lambda", {.def = 0.1, .min = 0.0, .doc = "λ(0) > 0, eq. 24"});
+    p.eta = c.real("eta", {.def = 1.0, .max = 1.0, .above = 0.0, .doc = "η(0), step of eq. 23"});
+    p.mu = c.real("mu", {.def = 1.0, .above = 0.0, .doc = "μ(0), eq. 23"});
+    p.rho = c.real("rho", {.def = 0.1, .max = 1.0, .above = 0.0, .doc = "ρ(0), step of eq. 24"});
+    p.lambda = c.real("lambda", {.def = 0.1, .above = 0.0, .doc = "λ(0), eq. 24"});
     p.ve = c.real("ve", {.def = 1.0, .doc = "ve(0), eq. 25"});
     p.phi0 = c.real("phi0", {.def = 1.0, .doc = "φ̂(1), reset value; its sign is the plant's"});
     p.epsilon = c.real("epsilon", {.def = 1e-5, .min = 0.0, .doc = "reset threshold of eq. 23"});
     p.u_min = c.real("u_min", {.def = -1.0, .doc = "lower output limit"});
     p.u_max = c.real("u_max", {.def = 1.0, .doc = "upper output limit"});
     p.adapt_gain = c.real("adapt_gain", {.def = 0.0, .min = 0.0, .doc = "working: scale of eq. 25 (0 = off)"});
-    p.eta_min = c.real("eta_min", {.def = 0.01, .min = 1e-9, .max = 1.0});
-    p.rho_min = c.real("rho_min", {.def = 0.01, .min = 1e-9, .max = 1.0});
-    p.mu_min = c.real("mu_min", {.def = 1e-3, .min = 1e-12});
-    p.mu_max = c.real("mu_max", {.def = 10.0, .min = 1e-12});
-    p.lambda_min = c.real("lambda_min", {.def = 1e-3, .min = 1e-12});
-    p.lambda_max = c.real("lambda_max", {.def = 10.0, .min = 1e-12});
+    p.eta_min = c.real("eta_min", {.def = 0.01, .max = 1.0, .above = 0.0});
+    p.rho_min = c.real("rho_min", {.def = 0.01, .max = 1.0, .above = 0.0});
+    p.mu_min = c.real("mu_min", {.def = 1e-3, .above = 0.0});
+    p.mu_max = c.real("mu_max", {.def = 10.0, .above = 0.0});
+    p.lambda_min = c.real("lambda_min", {.def = 1e-3, .above = 0.0});
+    p.lambda_max = c.real("lambda_max", {.def = 10.0, .above = 0.0});
     p.ve_max = c.real("ve_max", {.def = 10.0, .min = 0.0});
     p.period_s = c.period_s();
     if (p.phi0 == 0.0) c.error("parameter 'phi0' must be non-zero (its sign is the plant's sign)");
-    if (!(p.mu > 0.0) || !(p.lambda > 0.0)) c.error("parameters 'mu' and 'lambda' must be > 0");
-    if (!(p.u_max > p.u_min)) c.error("u_max must be greater than u_min");
+    c.require("u_min < u_max");
+    c.require("mu_min <= mu_max", "working: the bounds μ is projected onto");
+    c.require("lambda_min <= lambda_max", "working: the bounds λ is projected onto");
     for (auto& l : loops_) l = PsaMfac(p);
     c.input("theta_ref", ref_, {.size = 2, .unit = "rad", .doc = "reference angles θ_r"});
     c.input("theta", y_, {.size = 2, .unit = "rad", .doc = "measured angles θ"});

@@ -73,7 +73,9 @@ EnvironmentParams configure_environment(Config& c, const std::string& default_pr
                                                    .max = 1e3, .doc = "ω_k (eq. 27: π/10 rad/s)"});
   e.k_mod_phase_rad = c.real("env_k_mod_phase", {.def = d.k_mod_phase_rad, .unit = "rad", .min = -10.0, .max = 10.0,
                                                  .doc = "φ_k"});
-  e.k_floor = c.real("env_k_floor", {.def = d.k_floor, .min = 1e-6, .max = 1.0,
+  e.k_floor = c.real("env_k_floor", {.def = d.k_floor,
+                                     .max = 1.0,
+                                     .above = 0.0,
                                      .doc = "floor of K(t) as a fraction of the stiffness (DESIGN §4.9: clip > 0)"});
   e.contact_stiffness_n_m = c.real("env_contact_stiffness", {.def = d.contact_stiffness_n_m, .unit = "N/m", .min = 1.0,
                                                              .max = 1e8, .doc = "penalty contact to a massive surface"});
@@ -87,7 +89,11 @@ EnvironmentParams configure_environment(Config& c, const std::string& default_pr
     c.error("parameter 'env_normal' must not be the zero vector for env_geometry: plane");
   if (e.enabled && e.path == EnvPath::sine &&
       std::abs(e.path_center_m) + e.path_amplitude_m >= e.path_radius_m)
-    c.error("the moving path leaves its circle: |env_path_center| + env_path_amplitude must be < env_path_radius");
+    c.error(
+        "parameters must satisfy |env_path_center| + env_path_amplitude < env_path_radius (the moving path "
+        "stays on its circle); got env_path_center = " +
+        std::to_string(e.path_center_m) + " m, env_path_amplitude = " + std::to_string(e.path_amplitude_m) +
+        " m, env_path_radius = " + std::to_string(e.path_radius_m) + " m");
   return e;
 }
 

@@ -22,7 +22,7 @@
 //   substeps 1–1000 (2: RK4 at 2 kHz for a 1 ms tick; see check_wrist_step)
 //   alpha0 rad [5°, 54°] 28°; eps_max [0.05, 0.4] 0.21; r0 m 5.7 mm; r_volume m 10 mm;
 //   dead_volume m³ 5 cm³; braid_friction [0, 1] 0.3; precontraction [0, eps_max) 0.10;
-//   l0 m[4] 170 mm each; r_x, r_y m 25 mm; valve_conductance m³/(s·Pa) 1.5e-9 (0.15 dm³/(s·bar));
+//   l0 m[4] 170 mm each (> 2 r_x, > 2 r_y); r_x, r_y m 25 mm; valve_conductance m³/(s·Pa) 1.5e-9 (0.15 dm³/(s·bar));
 //   valve_critical_ratio [0, 0.95] 0.35; valve_delay_open, valve_delay_close s [0, 0.1] 10 ms;
 //   supply_gauge Pa [0, 10 bar] 4 bar GAUGE; atmosphere Pa 101325 absolute; temperature K 293.15;
 //   n_fill [1, 1.4] 1.3; n_exhaust [1, 1.4] 1.1; inertia kg·m² 1.5e-3; viscous N·m·s/rad 0.02;
@@ -117,10 +117,9 @@ class WristBlock final : public Block {
     for (int i = 0; i < 4; ++i) p.p0_pa[i] = p0[i];
     const EnvironmentParams env = configure_environment(c, "none");
 
-    if (g.precontraction >= m.eps_max) c.error("parameter 'precontraction' must be below 'eps_max'");
-    for (int i = 0; i < 4; ++i)
-      if (g.l0_m[i] <= 2.0 * std::max(g.r_x_m, g.r_y_m))
-        c.error("parameter 'l0' must exceed twice r_x and r_y (eq. 22 geometry)");
+    c.require("precontraction < eps_max");
+    c.require("l0 > 2*r_x", "eq. 22 geometry");
+    c.require("l0 > 2*r_y", "eq. 22 geometry");
     const double h = c.period_s() / substeps_;
     if (!c.describing()) {
       const std::string why = check_wrist_step(p, env, h);

@@ -11,14 +11,14 @@
 //          was out of reach within [p_min, p_max])
 // Parameters (gains for both axes): kp N·m/rad [0, 1000] 8; ki N·m/(rad·s) [0, 1e5] 60;
 //   kd N·m·s/rad [0, 10] 0.05 (and kp_contact, ki_contact, kd_contact: the gains while the
-//   contact input holds, default the free-space ones); i_limit N·m [0, 100] 1.5; i_band rad 2°; derivative_cutoff Hz [0.1, 500] 30;
-//   reference_cutoff Hz [0.1, 500] 15 (the filter giving θ̇_r, θ̈_r); p_mean Pa gauge 2.5 bar
-//   (co-contraction p̄); p_min 0.2 bar, p_max 3.8 bar gauge; feedforward model (nominal, not
-//   the plant's): inertia kg·m² 1.5e-3, viscous N·m·s/rad 0.02, coulomb N·m 0.02,
+//   contact input holds, default the free-space ones); i_limit N·m [0, 100] 1.5; i_band rad 2°; derivative_cutoff Hz
+//   [0.1, 500] 30; reference_cutoff Hz [0.1, 500] 15 (the filter giving θ̇_r, θ̈_r); p_mean Pa gauge 2.5 bar
+//   (co-contraction p̄); p_min 0.2 bar, p_max 3.8 bar gauge (p_min <= p_mean <= p_max);
+//   feedforward model (nominal, not the plant's): inertia kg·m² 1.5e-3, viscous N·m·s/rad 0.02, coulomb N·m 0.02,
 //   friction_speed rad/s 0.2, braid_friction 0.2 (2/3 of the plant's 0.3: a friction that
 //   vanishes at contact must not be over-compensated), contact_fade s 40 ms, exit_blend s 1, mass kg 0.3, com m 60 mm,
-//   gravity m/s²[3] (0, 0, −9.81), lever m 100 mm, alpha0, eps_max, r0, precontraction,
-//   l0 m[4], r_x, r_y as plant.wrist.
+//   gravity m/s²[3] (0, 0, −9.81), lever m 100 mm, alpha0, eps_max, r0, precontraction
+//   (< eps_max), l0 m[4], r_x, r_y as plant.wrist.
 #include <algorithm>
 #include <numbers>
 #include <string>
@@ -91,8 +91,8 @@ class AngleBlock final : public Block {
                                    .max = 1.0, .size = 4, .doc = "L0i of eq. 22"});
     const double r_x = c.real("r_x", {.def = 0.025, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_X pair"});
     const double r_y = c.real("r_y", {.def = 0.025, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_Y pair"});
-    if (pre >= m.eps_max) c.error("parameter 'precontraction' must be below 'eps_max'");
-    if (!(p.p_min <= p.p_mean && p.p_mean <= p.p_max)) c.error("parameters must satisfy p_min <= p_mean <= p_max");
+    c.require("precontraction < eps_max");
+    c.require("p_min <= p_mean <= p_max");
     axes_[0].configure(p, model::AntagonistPair(m, r_x, l0[0], l0[1], pre));
     axes_[1].configure(p, model::AntagonistPair(m, r_y, l0[2], l0[3], pre));
     c.input("theta_ref", ref_, {.size = 2, .unit = "rad", .doc = "reference angles θ_r"});

@@ -6,7 +6,7 @@
 // Inputs   command double[2] [−1, 1] [u_X, u_Y] (positive raises θ; NaN counts as 0)
 // Outputs  p_ref double[4] Pa gauge, m1 … m4
 // Parameters: p_mean Pa gauge 2.5 bar; span Pa (Δp at |u| = 1) 1.5 bar; p_min 0.2 bar,
-//   p_max 3.8 bar gauge.
+//   p_max 3.8 bar gauge; p_min <= p_mean <= p_max.
 #include <algorithm>
 #include <cmath>
 
@@ -23,7 +23,7 @@ class DifferentialBlock final : public Block {
     span_ = c.real("span", {.def = 1.5e5, .unit = "Pa", .min = 0.0, .max = 10e5, .doc = "Δp at |u| = 1"});
     p_min_ = c.real("p_min", {.def = 0.2e5, .unit = "Pa", .min = 0.0, .max = 10e5, .doc = "lowest reference, gauge"});
     p_max_ = c.real("p_max", {.def = 3.8e5, .unit = "Pa", .min = 0.0, .max = 10e5, .doc = "highest reference, gauge"});
-    if (!(p_min_ <= p_mean_ && p_mean_ <= p_max_)) c.error("parameters must satisfy p_min <= p_mean <= p_max");
+    c.require("p_min <= p_mean <= p_max");
     c.input("command", u_, {.size = 2, .doc = "[u_X, u_Y] in [−1, 1]; positive raises θ"});
     c.output("p_ref", p_ref_, {.size = 4, .unit = "Pa", .doc = "pressure references m1 … m4, gauge"});
   }

@@ -38,8 +38,9 @@ class PressureBlock final : public Block {
                                     .doc = "nominal chamber volume (muscle + dead volume)"});
     p.deadband_pa = c.real("deadband", {.def = p.deadband_pa, .unit = "Pa", .min = 0.0, .max = 1e5,
                                         .doc = "error below which the valves hold"});
-    p.observer_gain = c.real("observer_gain", {.def = p.observer_gain, .min = 1e-6, .max = 1.0,
-                                               .doc = "weight of the measurement per tick"});
+    p.observer_gain =
+        c.real("observer_gain",
+               {.def = p.observer_gain, .max = 1.0, .above = 0.0, .doc = "weight of the measurement per tick"});
     p.learn_rate = c.real("learn_rate", {.def = p.learn_rate, .min = 0.0, .max = 0.5,
                                          .doc = "per-tick step of the valves' flow-scale estimate (0: the model's flow as given)"});
     p.inlet.conductance = c.real("valve_conductance", {.def = p.inlet.conductance, .unit = "m^3/(s*Pa)",

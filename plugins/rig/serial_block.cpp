@@ -23,7 +23,7 @@
 //   [1 ms, 100 ms] 40 ms, watchdog s [2 ms, 1 s] 50 ms (firmware), timeout s 10 ms,
 //   reconnect s 0.2 s, connect_timeout s 2 s (activate() fails without an answer), vref V 5, ft_matrix [36] (identity),
 //   ft_zero V[6] (2.5), theta_gain rad/V [2] (1), theta_zero V[2] (2.5), pressures (false), pressure_range Pa (10 bar),
-//   pressure_v_zero V[4] (0.5), pressure_v_full V[4] (4.5), pressure_v_valid V[2] ([0.25, 4.75]).
+//   pressure_v_zero V[4] (0.5), pressure_v_full V[4] (4.5), pressure_v_valid V[2] (min < max, [0.25, 4.75]).
 // Firmware versions: the link decodes protocol 1 and 2 statuses. With pressures: false
 // a version-1 firmware works as before; with pressures: true, activate() refuses it
 // (it has no transducers), and a version-1 status met later (a reconnect to other
@@ -69,13 +69,16 @@ class SerialBlock final : public Block {
     connect_timeout_s_ = c.real("connect_timeout", {.def = 2.0, .unit = "s", .min = 0.0, .max = 60.0,
                                                     .doc = "activate() waits this long for the firmware's first answer"});
     opts_.reconnect_s = c.real("reconnect", {.def = 0.2, .unit = "s", .min = 0.01, .max = 60.0});
-    cal_.vref_v = c.real("vref", {.def = 5.0, .min = 1.0, .max = 5.5, .doc = "ADC reference, V"});
+    cal_.vref_v = c.real("vref", {.def = 5.0, .unit = "V", .min = 1.0, .max = 5.5, .doc = "ADC reference"});
     std::vector<double> eye(36, 0.0);
     for (int i = 0; i < 6; ++i) eye[7 * i] = 1.0;
     const auto m = c.reals("ft_matrix", {.def = eye, .size = 36, .doc = "6x6 row-major, N/V and N*m/V"});
-    const auto z = c.reals("ft_zero", {.def = std::vector<double>(6, 2.5), .size = 6, .doc = "F/T zero voltages, V"});
-    const auto g = c.reals("theta_gain", {.def = std::vector<double>(2, 1.0), .size = 2, .doc = "rad/V of ADC6, ADC7"});
-    const auto tz = c.reals("theta_zero", {.def = std::vector<double>(2, 2.5), .size = 2, .doc = "V at theta = 0"});
+    const auto z =
+        c.reals("ft_zero", {.def = std::vector<double>(6, 2.5), .unit = "V", .size = 6, .doc = "F/T zero voltages"});
+    const auto g =
+        c.reals("theta_gain", {.def = std::vector<double>(2, 1.0), .unit = "rad/V", .size = 2, .doc = "of ADC6, ADC7"});
+    const auto tz =
+        c.reals("theta_zero", {.def = std::vector<double>(2, 2.5), .unit = "V", .size = 2, .doc = "at theta = 0"});
     configure_pressures(c);
     for (int i = 0; i < 36; ++i) cal_.ft_matrix[i] = m[i];
     for (int i = 0; i < 6; ++i) cal_.ft_zero_v[i] = z[i];
@@ -253,17 +256,24 @@ class SerialBlock final : public Block {
     auto& p = cal_.pressure;
     p.range_pa = c.real("pressure_range",
                         {.def = 10e5, .unit = "Pa", .min = 1e3, .max = 1e8, .doc = "transducer full scale, gauge"});
-    const auto vz = c.reals(
-        "pressure_v_zero",
-        {.def = std::vector<double>(4, 0.5), .min = 0.0, .max = 5.5, .size = 4, .doc = "V at 0 Pa gauge, m1..m4"});
-    const auto vf = c.reals(
-        "pressure_v_full",
-        {.def = std::vector<double>(4, 4.5), .min = 0.0, .max = 5.5, .size = 4, .doc = "V at pressure_range, m1..m4"});
+    const auto vz = c.reals("pressure_v_zero", {.def = std::vector<double>(4, 0.5),
+                                                .unit = "V",
+                                                .min = 0.0,
+                                                .max = 5.5,
+                                                .size = 4,
+                                                .doc = "at 0 Pa gauge, m1..m4"});
+    const auto vf = c.reals("pressure_v_full", {.def = std::vector<double>(4, 4.5),
+                                                .unit = "V",
+                                                .min = 0.0,
+                                                .max = 5.5,
+                                                .size = 4,
+                                                .doc = "at pressure_range, m1..m4"});
     const auto ok = c.reals("pressure_v_valid", {.def = std::vector<double>{0.25, 4.75},
+                                                 .unit = "V",
                                                  .min = 0.0,
                                                  .max = 5.5,
                                                  .size = 2,
-                                                 .doc = "[min, max] V of a working transducer; outside: NaN"});
+                                                 .doc = "[min, max] of a working transducer; outside: NaN"});
     for (unsigned k = 0; k < RIG_PRESSURES; ++k) {
       p.v_zero[k] = vz[k];
       p.v_full[k] = vf[k];
@@ -276,7 +286,7 @@ class SerialBlock final : public Block {
     }
     p.v_min = ok[0];
     p.v_max = ok[1];
-    if (ok[0] >= ok[1]) c.error("parameter 'pressure_v_valid': expected [min, max] with min < max");
+    c.require("pressure_v_valid[0] < pressure_v_valid[1]", "[min, max]");
     if (pressures_ && connect_timeout_s_ <= 0)
       c.error(
           "parameter 'connect_timeout': pressures: true needs connect_timeout > 0 (the firmware's first answer "

@@ -13,7 +13,7 @@
 //          reset bool (rising edge).
 // Outputs: valves bool[8], tripped bool, reason int64 (0 none, 1 non-finite, 2 force
 //          limit, 3 angle range, 4 stale sensor).
-// Params:  force_limit N (default 20 N); theta_min, theta_max double[2] rad (default
+// Params:  force_limit N (default 20 N); theta_min < theta_max double[2] rad (default
 //          ±35deg); stale_ticks (0 = off); safe_state exhaust|hold; sensor_size (1–16,
 //          default 6); monitor_size (1–16, default 2); raise_fault (default false).
 #include <array>
@@ -36,10 +36,10 @@ class SupervisorBlock final : public Block {
     l.force_limit_n = c.real("force_limit", {.def = 20.0, .unit = "N", .min = 0.0, .doc = "trip above this force"});
     const auto lo = c.reals("theta_min", {.def = std::vector<double>{-35 * kDeg, -35 * kDeg}, .unit = "rad", .size = 2});
     const auto hi = c.reals("theta_max", {.def = std::vector<double>{35 * kDeg, 35 * kDeg}, .unit = "rad", .size = 2});
+    c.require("theta_min < theta_max", "on each axis");
     for (int i = 0; i < 2; ++i) {
       l.theta_min_rad[i] = lo[i];
       l.theta_max_rad[i] = hi[i];
-      if (!(hi[i] > lo[i])) c.error("theta_max must be greater than theta_min on each axis");
     }
     l.stale_ticks = c.integer("stale_ticks", {.def = 0, .min = 0, .doc = "ticks of an unchanged sensor (0 = off)"});
     const bool hold = c.choice("safe_state", {.def = "exhaust", .choices = {"exhaust", "hold"},

@@ -1,7 +1,7 @@
 // sensors.angle — absolute angle sensor, 13-bit (model/quantizer.hpp).
 //   θ_m = lo + Δ·clamp(round((θ + σ n − lo)/Δ), 0, 2^bits − 1),  Δ = (hi − lo)/2^bits
 // Input  theta double[2] rad (true angles)   Output theta double[2] rad (measured)
-// Parameters: bits 4–24 (13, paper §V); range rad[2] [−π, π] (a full-turn sensor:
+// Parameters: bits 4–24 (13, paper §V); range rad[2], lo < hi, default [−π, π] (a full-turn sensor:
 //   Δ = 2π/8192 = 0.767 mrad = 0.044°); noise_std rad [0, 0.1] 0 (seeded normal).
 #include "sensors/model/quantizer.hpp"
 #include "sensors_blocks.hpp"
@@ -18,7 +18,7 @@ class AngleSensor final : public Block {
     const int bits = static_cast<int>(c.integer("bits", {.def = 13, .min = 4, .max = 24, .doc = "resolution (paper: 13 bit)"}));
     const auto range = c.reals("range", {.def = std::vector<double>{-3.141592653589793, 3.141592653589793}, .unit = "rad",
                                          .min = -7.0, .max = 7.0, .size = 2, .doc = "[lo, hi] of the sensor's codes"});
-    if (range[1] <= range[0]) c.error("parameter 'range' must be [lo, hi] with hi > lo");
+    c.require("range[0] < range[1]", "[lo, hi]");
     sigma_ = c.real("noise_std", {.def = 0.0, .unit = "rad", .min = 0.0, .max = 0.1, .doc = "Gaussian noise before quantization"});
     q_ = Quantizer::make(range[0], range[1], bits);
     seed_ = c.seed();

@@ -16,7 +16,10 @@ class PressureBlock final : public Block {
  public:
   void configure(Config& c) override {
     PressureParams p;
-    p.range_pa = c.real("range", {.def = p.range_pa, .unit = "Pa", .min = 1e3, .max = 100e5,
+    p.range_pa = c.real("range", {.def = p.range_pa,
+                                  .unit = "Pa",
+                                  .max = 100e5,
+                                  .above = 0.0,
                                   .doc = "full scale, gauge (0–10 bar transducer)"});
     p.resolution_pa = c.real("resolution", {.def = p.resolution_pa, .unit = "Pa", .min = 0.0, .max = 1e5,
                                             .doc = "quantization step (10-bit ADC over 0.5–4.5 V: 12.2 mbar; 0: none)"});
@@ -28,7 +31,7 @@ class PressureBlock final : public Block {
     for (int i = 0; i < 4; ++i) p.offset_pa[i] = off[i];
     p.atmosphere_pa = c.real("atmosphere", {.def = p.atmosphere_pa, .unit = "Pa", .min = 5e4, .max = 1.2e5,
                                             .doc = "ambient pressure, absolute (the transducers' reference)"});
-    if (p.resolution_pa > p.range_pa) c.error("parameter 'resolution' must not exceed 'range'");
+    c.require("resolution <= range");
     sensor_.configure(p, c.period_s(), c.seed());
     c.input("pressure", in_, {.size = 4, .unit = "Pa", .doc = "chamber pressures m1 … m4, absolute"});
     c.output("pressure", out_, {.size = 4, .unit = "Pa", .doc = "measured gauge pressures m1 … m4"});

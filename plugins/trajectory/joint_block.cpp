@@ -6,8 +6,8 @@
 // t = tick time − start (from the integer tick).
 // Outputs: theta double[2] rad [θ_X, θ_Y] (the moving axis gets the shape, the other `hold`).
 // Params:  shape (default sine); amplitude rad (default 20deg); offset rad (0); omega rad/s
-//          (> 0, default π/6); phase rad; duty % (0, 100), default 50; ramp_time s (> 0);
-//          transition s (> 0, smooth_square: must fit in each part of the period);
+//          (> 0, default π/6); phase rad; duty % (0, 100), default 50 (50 and 50% alike);
+//          ramp_time s (> 0); transition s (> 0, smooth_square: must fit in each part of the period);
 //          start s (>= 0); axis 0|1 (default 1 = θ_Y); hold rad (other axis, default 0).
 #include <numbers>
 
@@ -33,11 +33,12 @@ class JointBlock final : public Block {
     constexpr double pi = std::numbers::pi;
     p_.amplitude = c.real("amplitude", {.def = pi / 9, .unit = "rad", .doc = "A"});
     p_.offset = c.real("offset", {.def = 0.0, .unit = "rad", .doc = "c"});
-    p_.omega = c.real("omega", {.def = pi / 6, .unit = "rad/s", .min = 1e-9, .doc = "ω (period 2π/ω)"});
+    p_.omega = c.real("omega", {.def = pi / 6, .unit = "rad/s", .above = 0.0, .doc = "ω (period 2π/ω)"});
     p_.phase = c.real("phase", {.def = 0.0, .unit = "rad", .doc = "φ (sine)"});
-    p_.duty = c.real("duty", {.def = 50.0, .min = 0.0, .max = 100.0, .doc = "% of the period high (square)"});
-    p_.ramp_time = c.real("ramp_time", {.def = 1.0, .unit = "s", .min = 1e-9, .doc = "ramp duration"});
-    p_.transition = c.real("transition", {.def = 0.2, .unit = "s", .min = 1e-6, .doc = "edge time (smooth_square)"});
+    p_.duty = c.real(
+        "duty", {.def = 50.0, .unit = "%", .above = 0.0, .below = 100.0, .doc = "part of the period high (square)"});
+    p_.ramp_time = c.real("ramp_time", {.def = 1.0, .unit = "s", .above = 0.0, .doc = "ramp duration"});
+    p_.transition = c.real("transition", {.def = 0.2, .unit = "s", .above = 0.0, .doc = "edge time (smooth_square)"});
     start_ = c.real("start", {.def = 0.0, .unit = "s", .min = 0.0, .doc = "time the shape starts"});
     axis_ = static_cast<int>(c.integer("axis", {.def = 1, .min = 0, .max = 1, .doc = "moving axis: 0 = θ_X, 1 = θ_Y"}));
     hold_ = c.real("hold", {.def = 0.0, .unit = "rad", .doc = "angle of the other axis"});
@@ -45,8 +46,10 @@ class JointBlock final : public Block {
       const double period = 2 * pi / p_.omega;
       const double shortest = period * std::min(p_.duty, 100.0 - p_.duty) / 100.0;
       if (p_.transition > shortest)
-        c.error("transition (" + std::to_string(p_.transition) + " s) must fit in the shorter part of the period (" +
-                std::to_string(shortest) + " s)");
+        c.error(
+            "parameters must satisfy transition <= the shorter part of the period, min(duty, 100 % − duty)·2π/omega; "
+            "got transition = " +
+            std::to_string(p_.transition) + " s, shorter part = " + std::to_string(shortest) + " s");
     }
     c.output("theta", theta_, {.size = 2, .unit = "rad", .doc = "[θ_X, θ_Y] reference"});
   }

@@ -31,7 +31,7 @@ class ModesBlock final : public Block {
     const int n = static_cast<int>(std::lround(period / tick));
     if (!c.describing() && std::abs(n * tick - period) > 1e-9 * period)
       c.error("parameter 'period' must be a whole multiple of the block's period");
-    if (min_pulse > period / 2) c.error("parameter 'min_pulse' must not exceed half the period");
+    c.require("2*min_pulse <= period", "a pulse and a gap fit in one period");
     pwm_.configure(n, static_cast<int>(std::lround(min_pulse / tick)));
     c.input("command", command_, {.size = 4, .doc = "per muscle: > 0 fill duty, < 0 vent duty, 0 hold"});
     c.output("valves", valves_, {.size = 8, .doc = "[m1 in, m1 out, …, m4 out]; true = open"});

@@ -71,7 +71,7 @@ TEST(Cli, BlocksListsEveryTypeWithPortsAndParameters) {
   EXPECT_GE(types, 13);
   auto one = pneuma_cmd("blocks basic.lowpass");
   EXPECT_EQ(one.code, 0);
-  EXPECT_NE(one.out.find("tau : real [s]  default 0.01  range [1e-09, inf]"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("tau : real [s]  default 0.01  range (0, inf)"), std::string::npos) << one.out;
   EXPECT_NE(one.out.find("depends directly on: nothing (computed from state)"), std::string::npos) << one.out;
   EXPECT_EQ(pneuma_cmd("blocks basic.nosuch").code, 1);
 }

@@ -40,11 +40,15 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---- parameter specifications (designated initialisers: {.def = 1.0, .unit = "s"}) ----
 // No default (nullopt) means the parameter is required.
+// Bounds: .min and .max are inclusive, .above and .below exclusive; a value must satisfy
+// all four ({.above = 0.0, .max = 1.0} is (0, 1]). `pneuma blocks` shows the interval.
 struct Real {
   std::optional<double> def;
   std::string unit;  ///< canonical unit of the value the block receives ("s", "m", "N/mm", "")
   double min = -kInf;
   double max = kInf;
+  double above = -kInf;  ///< exclusive lower bound: value > above
+  double below = kInf;   ///< exclusive upper bound: value < below
   std::string doc;
 };
 struct Integer {
@@ -65,8 +69,10 @@ struct Choice {
 struct Reals {
   std::optional<std::vector<double>> def;
   std::string unit;
-  double min = -kInf;
+  double min = -kInf;  ///< bounds of every element, as for Real
   double max = kInf;
+  double above = -kInf;
+  double below = kInf;
   std::uint32_t size = 0;  ///< required element count; 0 = any (at least one)
   std::string doc;
 };
@@ -76,6 +82,11 @@ struct Text {
 };
 
 // ---- port documentation ----
+// A port's unit is checked when the block is configured (it must parse) and when the graph
+// is wired: an output feeds an input only in the same unit (m into mm is refused like N
+// into N*m). "" is undeclared and wires to anything (a generic block carries whatever it
+// is given); "1" declares a dimensionless port. A vector may list one unit per equal
+// share of its elements: "N, N*m" on a wrench of 6 is three forces, then three torques.
 struct PortDoc {
   std::uint32_t size = 1;  ///< element count; 1 = scalar
   std::string unit;
@@ -122,6 +133,13 @@ class Config {
   /// The block drives actuators: the graph's safe state goes through it (on_fault).
   virtual void drives_actuators() = 0;
 
+  /// A relation between parameters already read, checked now and listed by `pneuma
+  /// blocks`: "u_min < u_max", "p_min <= p_mean <= p_max", "2*min_pulse <= period",
+  /// "range[0] < range[1]". Operands are parameter names (a list without an index is
+  /// compared element by element), NAME[i], numbers and NUMBER*NAME; operators <, <=, >,
+  /// >=. A violation is a configure error at the value the graph gave, naming the values.
+  void require(std::string_view relation, std::string_view why = {}) { declare_relation(relation, why); }
+
   /// Configure fails: the message names what is wrong and what would be accepted.
   virtual void error(std::string message) = 0;
 
@@ -138,6 +156,7 @@ class Config {
  protected:
   virtual void declare_input(std::string_view name, Kind kind, const PortDoc& doc, void* port) = 0;
   virtual void declare_output(std::string_view name, Kind kind, const OutputDoc& doc, void* port) = 0;
+  virtual void declare_relation(std::string_view relation, std::string_view why) = 0;
 };
 
 /// Graph-wide fault record; written by at most one block per tick (first wins).

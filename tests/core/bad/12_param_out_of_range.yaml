@@ -1,4 +1,4 @@
-# expect: 6:19: block 'smooth' (basic.lowpass): parameter 'tau': value -5ms is out of range [1e-09, inf] s
+# expect: 6:19: block 'smooth' (basic.lowpass): parameter 'tau': value -5ms is out of range (0, inf) s
 tick: 1ms
 blocks:
   src: {type: basic.sine}

@@ -1,6 +1,8 @@
 // Blocks that misbehave on purpose, for the framework's own tests.
 #include <ctime>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "pneuma/plugin.hpp"
 
@@ -101,6 +103,71 @@ class Slow final : public pneuma::Block {
   pneuma::Output<double> y_;
 };
 
+/// y = u with ports in the units its parameters name, for the wiring checks.
+class InUnits final : public pneuma::Block {
+ public:
+  void configure(pneuma::Config& c) override {
+    const auto n = static_cast<std::uint32_t>(c.integer("size", {.def = 1, .min = 1, .max = 8}));
+    c.input("u", u_, {.size = n, .unit = c.text("in", {.def = ""})});
+    c.output("y", y_, {.size = n, .unit = c.text("out", {.def = ""})});
+  }
+  void step(const pneuma::Tick&) override {
+    for (std::uint32_t i = 0; i < u_.size(); ++i) y_[i] = u_[i];
+  }
+
+ private:
+  pneuma::Input<double> u_;
+  pneuma::Output<double> y_;
+};
+
+/// Declares a unit nobody can read, on a parameter, an input or an output.
+class BadUnit final : public pneuma::Block {
+ public:
+  void configure(pneuma::Config& c) override {
+    const std::string where = c.choice("where", {.def = "param", .choices = {"param", "input", "output"}});
+    if (where == "param") c.real("length", {.def = 1.0, .unit = "furlong"});
+    c.input("u", u_, {.unit = where == "input" ? "N*m/(rad" : "N"});
+    c.output("y", y_, {.size = 6, .unit = where == "output" ? "N, N*m, V, A" : "N, N*m"});
+  }
+  void step(const pneuma::Tick&) override { y_[0] = *u_; }
+
+ private:
+  pneuma::Input<double> u_;
+  pneuma::Output<double> y_;
+};
+
+/// Exclusive bounds and relations between parameters; `bad` declares a broken relation.
+class Ordered final : public pneuma::Block {
+ public:
+  void configure(pneuma::Config& c) override {
+    c.real("gain", {.def = 0.5, .max = 1.0, .above = 0.0, .doc = "(0, 1]"});
+    c.real("lo", {.def = 0.0, .unit = "m"});
+    c.real("mid", {.def = 0.5, .unit = "m", .below = 10.0});
+    c.real("hi", {.def = 1.0, .unit = "m"});
+    c.reals("span", {.def = std::vector<double>{0.0, 1.0}, .unit = "m", .size = 2});
+    c.reals("top", {.def = std::vector<double>{1.0, 2.0}, .unit = "mm", .size = 2});
+    c.reals("three", {.def = std::vector<double>{1.0, 2.0, 3.0}, .unit = "m", .size = 3});
+    c.real("wait", {.def = 1.0, .unit = "s"});
+    c.integer("count", {.def = 2, .min = 0});
+    c.require("lo <= mid <= hi");
+    c.require("span[0] < span[1]", "[lo, hi]");
+    c.require("2*mid <= hi");
+    c.require("count >= 1");
+    const std::string bad =
+        c.choice("bad", {.def = "none", .choices = {"none", "name", "units", "scale", "syntax", "sizes"}});
+    if (bad == "name") c.require("lo < nosuch");
+    if (bad == "units") c.require("lo < wait");
+    if (bad == "scale") c.require("span < top");
+    if (bad == "syntax") c.require("lo <");
+    if (bad == "sizes") c.require("span < three");
+    c.output("y", y_);
+  }
+  void step(const pneuma::Tick&) override { y_ = 0.0; }
+
+ private:
+  pneuma::Output<double> y_;
+};
+
 }  // namespace
 
 extern "C" BOOST_SYMBOL_EXPORT int pneuma_test_live_count() { return g_live; }
@@ -112,4 +179,7 @@ PNEUMA_PLUGIN(TEST_LIB_NAME, "0.1.0") {
   registry.add<Misbehaves>("misbehaves", "throws or faults at a given tick");
   registry.add<Valve>("valve", "an actuator with a safe state");
   registry.add<Slow>("slow", "busy-waits at one tick");
+  registry.add<InUnits>("in_units", "y = u, ports in the units the parameters name");
+  registry.add<BadUnit>("bad_unit", "declares a unit nobody can read");
+  registry.add<Ordered>("ordered", "exclusive bounds and relations between parameters");
 }

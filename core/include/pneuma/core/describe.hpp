@@ -15,6 +15,7 @@ struct TypeDescription {
   std::string name;  ///< library.type
   std::string doc, library_version, library_path;
   std::vector<ParamInfo> params;
+  std::vector<std::string> relations;  ///< between parameters: "u_min < u_max"
   std::vector<PortInfo> inputs, outputs;
   bool uses_update = false;
   bool drives_actuators = false;

@@ -46,6 +46,7 @@ struct BlockInstance {
   std::int64_t period_ticks = 1, offset_ticks = 0;
   std::vector<PortInfo> inputs, outputs;
   std::vector<ParamInfo> params;
+  std::vector<std::string> relations;  ///< Config::require(), as declared ("u_min < u_max (why)")
   bool uses_update = false;
   bool drives_actuators = false;
   int order = -1;  ///< position in the schedule
