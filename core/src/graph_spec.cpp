@@ -97,11 +97,23 @@ void apply_set(YNode& root, const std::string& set, Diagnostics& diags) {
     return;
   }
   if (!root.is_map()) return;
+  // BLOCK.PARAM=VALUE names a parameter; any other path starts at the top of the graph:
+  // a key (duration=5s) or a path into one of the sections that are maps
+  static const std::vector<std::string> sections = {"blocks", "log", "realtime"};
   const YNode* blocks = root.find("blocks");
-  if (path.size() == 2 && blocks && blocks->is_map() && blocks->find(path[0]) != nullptr)
+  if (path.size() == 2 && blocks && blocks->is_map() && blocks->find(path[0]) != nullptr) {
     path = {"blocks", path[0], "params", path[1]};
-  else if (path.size() == 2 && path[0] != "log" && path[0] != "blocks") {
-    diags.error(cli, "--set '" + set + "': no block named '" + path[0] + "' (BLOCK.PARAM=VALUE)");
+  } else if (path.size() > 1 && std::find(sections.begin(), sections.end(), path[0]) == sections.end()) {
+    std::vector<std::string> names;
+    if (blocks && blocks->is_map())
+      for (const auto& [k, v] : blocks->map) names.push_back(k.scalar);
+    diags.error(cli, "--set '" + set + "': no block named '" + path[0] + "'" +
+                         (names.empty() || names.size() > 12 ? std::string() : " (blocks: " + join(names) + ")") +
+                         " and no section of that name; write BLOCK.PARAM=VALUE, a top-level KEY=VALUE (duration=5s) "
+                         "or a full path into " +
+                         join(sections) +
+                         " (realtime.overrun=stop, log.period=2ms, "
+                         "blocks.amp.period=2ms)");
     return;
   }
   YNode value = parse_yaml(set.substr(eq + 1), "<command line>", diags, 0, static_cast<int>(eq + 1));
@@ -247,7 +259,10 @@ void read_swaps(const YNode& n, GraphSpec& g, Diagnostics& diags) {
     const YNode* block = e.find("block");
     if (at == nullptr) diags.error(e.loc, "a swap needs 'at: TIME' (e.g. 10s)");
     else if (auto ns = duration_value(*at, "at", diags)) {
-      if (*ns % g.tick_ns != 0 || *ns < 0) diags.error(at->loc, "swap time must be a non-negative whole multiple of the tick");
+      if (*ns % g.tick_ns != 0 || *ns < 0)
+        diags.error(at->loc, "swap time " + format_duration(*ns) +
+                                 " is not a non-negative whole multiple of the tick (" + format_duration(g.tick_ns) +
+                                 ")");
       s.at_ns = *ns;
     }
     if (block == nullptr || !block->is_scalar()) diags.error(block ? block->loc : e.loc, "a swap needs 'block: NAME'");

@@ -74,7 +74,8 @@ TEST(BadInput, SetWithUnknownBlockIsReported) {
   const auto d = pneuma::testing::check_yaml("tick: 1ms\nblocks:\n  a: {type: basic.sine}\n", o);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].loc.file, "<command line>");
-  EXPECT_NE(d[0].message.find("no block named 'nosuch'"), std::string::npos) << d[0].message;
+  EXPECT_NE(d[0].message.find("no block named 'nosuch' (blocks: a) and no section of that name"), std::string::npos)
+      << d[0].message;
 }
 
 TEST(BadInput, SetValueOutOfRangePointsAtTheCommandLine) {

@@ -1,6 +1,7 @@
 // Issue 15, units with dimensions: every unit a block declares is read at configure, units
 // are checked where ports are wired (and swapped), parameter specs carry exclusive bounds
-// and relations.
+// and relations; and two loose ends: full-path --set into every section, swap times
+// against the graph's own tick.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -250,4 +251,53 @@ TEST(UnitChecks, PluginsStateTheirOpenIntervalsAndRelationsInTheirSpecs) {
                 .find("parameters must satisfy p_min <= p_mean <= p_max; got p_min = 20000 Pa, p_mean = 500000 Pa, "
                       "p_max = 380000 Pa"),
             std::string::npos);
+}
+
+TEST(UnitChecks, AFullPathSetReachesEverySection) {
+  const std::string g = "tick: 1ms\nblocks:\n  amp: {type: basic.gain, inputs: {u: 1}}\n";
+  LoadOptions o;
+  o.sets = {"realtime.overrun=stop", "realtime.max_late=2ms", "log.period=2ms", "blocks.amp.period=2ms", "amp.k=3"};
+  Diagnostics d;
+  const GraphSpec s = read_graph_text(g, "<t>", o, d);
+  EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.list().front().message);
+  EXPECT_EQ(s.realtime.overrun, Overrun::stop);
+  EXPECT_EQ(s.realtime.max_late_ns, 2000000);
+  EXPECT_EQ(s.log.period_ns, 2000000);
+  ASSERT_EQ(s.blocks.size(), 1u);
+  EXPECT_EQ(s.blocks[0].period_ns, 2000000);
+  o.sets = {"nowhere.x=1"};
+  EXPECT_EQ(only_error(g, o),
+            "1:1: --set 'nowhere.x=1': no block named 'nowhere' (blocks: amp) and no section of that "
+            "name; write BLOCK.PARAM=VALUE, a top-level KEY=VALUE (duration=5s) or a full path into "
+            "blocks, log, realtime (realtime.overrun=stop, log.period=2ms, blocks.amp.period=2ms)");
+}
+
+TEST(UnitChecks, TheCliAcceptsAFullPathIntoRealtime) {
+  const auto dir = pneuma::testing::scratch_dir("set_realtime");
+  const std::string g = (dir / "g.yaml").string();
+  { std::ofstream(g) << "tick: 1ms\nblocks:\n  amp: {type: basic.gain, inputs: {u: 1}}\n"; }
+  const auto ok = pneuma::testing::pneuma_cmd("check " + g + " --set realtime.overrun=stop");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  const auto bad = pneuma::testing::pneuma_cmd("check " + g + " --set realtime.overrun=later");
+  EXPECT_EQ(bad.code, 1) << bad.out;
+  EXPECT_NE(bad.out.find("'overrun' expects skip, catch_up or stop; got 'later'"), std::string::npos) << bad.out;
+}
+
+TEST(UnitChecks, SwapTimesAreWholeTicksOfTheGraphsOwnTick) {
+  // the tick written after the swaps, and the tick set from the command line
+  const std::string g =
+      "swaps:\n  - {at: 5ms, block: amp, params: {k: 4}}\ntick: 2ms\nblocks:\n"
+      "  amp: {type: basic.gain, params: {k: 3}, inputs: {u: 1}}\n";
+  EXPECT_EQ(only_error(g), "2:10: swap time 5 ms is not a non-negative whole multiple of the tick (2 ms)");
+  LoadOptions o;
+  o.sets = {"tick=2ms"};
+  const std::string one = std::regex_replace(g, std::regex("tick: 2ms"), "tick: 1ms");
+  EXPECT_TRUE(errors(one).empty());
+  EXPECT_EQ(only_error(one, o), "2:10: swap time 5 ms is not a non-negative whole multiple of the tick (2 ms)");
+  // a whole number of ticks takes effect on that tick, not one rounded down
+  auto run = pneuma::testing::run_yaml(std::regex_replace(g, std::regex("5ms"), "4ms") +
+                                       "duration: 10ms\nlog: {signals: [amp.y]}\n");
+  const auto& y = run.column("amp.y");
+  ASSERT_EQ(y.size(), 5u);
+  EXPECT_EQ(y, (std::vector<double>{3, 3, 4, 4, 4}));
 }
