@@ -1,22 +1,15 @@
 #include "config_impl.hpp"
+#include "text.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "pneuma/plugin.hpp"
 
 namespace pneuma::detail {
 
 namespace {
-
-std::string num(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.12g", v);  // as an ostream with precision 12, without building one per parameter
-  return b;
-}
 
 // The interval a value must lie in: the stricter of each pair of bounds.
 struct Bounds {
@@ -32,7 +25,7 @@ struct Bounds {
   /// "(0, 1]", "[0, inf)"; "" when unbounded.
   std::string str() const {
     if (unbounded()) return "";
-    return (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
+    return (lo_open ? "(" : "[") + format_g12(lo) + ", " + format_g12(hi) + (hi_open ? ")" : "]");
   }
   /// A value inside, for a parameter the graph did not give (or gave wrongly).
   double inside() const {
@@ -106,7 +99,7 @@ void ConfigImpl::remember(const YNode* given, std::span<const double> values, bo
 
 double ConfigImpl::real(std::string_view name, const Real& spec) {
   const Bounds b(spec.min, spec.max, spec.above, spec.below);
-  record(name, "real", spec.unit, spec.def ? num(*spec.def) : "", b.str(), spec.doc, !spec.def);
+  record(name, "real", spec.unit, spec.def ? format_g12(*spec.def) : "", b.str(), spec.doc, !spec.def);
   const YNode* v = value(name);
   double x = spec.def.value_or(b.inside());
   const auto unit = declared_unit(name, spec.unit);
@@ -201,7 +194,7 @@ std::vector<double> ConfigImpl::reals(std::string_view name, const Reals& spec) 
   std::string def;
   if (spec.def) {
     def = "[";
-    for (std::size_t i = 0; i < spec.def->size(); ++i) def += (i ? ", " : "") + num((*spec.def)[i]);
+    for (std::size_t i = 0; i < spec.def->size(); ++i) def += (i ? ", " : "") + format_g12((*spec.def)[i]);
     def += "]";
   }
   std::string kind = spec.size ? "real[" + std::to_string(spec.size) + "]" : "real[]";

@@ -6,9 +6,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 #include "config_impl.hpp"
+#include "text.hpp"
 
 namespace pneuma::detail {
 
@@ -35,12 +35,6 @@ bool holds(double a, Op op, double b) {
       return a >= b;
   }
   return false;
-}
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.12g", v);
-  return b;
 }
 
 class RelationParser {
@@ -180,7 +174,7 @@ void ConfigImpl::declare_relation(std::string_view relation, std::string_view wh
         const int idx = terms[j].index >= 0 ? terms[j].index : (s.count == 1 ? -1 : static_cast<int>(e));
         const std::string& unit = inst_.params[s.param].unit;
         got += (got.empty() ? "" : ", ") + terms[j].name + (idx >= 0 ? "[" + std::to_string(idx) + "]" : "") + " = " +
-               num(seen_values_[s.first + static_cast<std::size_t>(std::max(idx, 0))]) +
+               detail::format_g12(seen_values_[s.first + static_cast<std::size_t>(std::max(idx, 0))]) +
                (unit.empty() ? "" : " " + unit);
         if (s.given != nullptr && any_at == nullptr) any_at = s.given;
         if (s.given != nullptr && pair_at == nullptr && (j == k || j == k + 1)) pair_at = s.given;

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "pneuma/core/units.hpp"
+#include "text.hpp"
 
 namespace pneuma {
 
@@ -11,12 +12,6 @@ __extension__ typedef __int128 i128;
 
 constexpr i128 kMaxMantissa = static_cast<i128>(1) << 100;
 constexpr i128 kI128Max = ~(static_cast<i128>(1) << 127);
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
 
 // The time unit as a whole number of nanoseconds times 10^-shift: "ps" is 1 × 10^-3,
 // "h" 3.6e12 × 10^0. Every time unit of units.cpp has an integer factor.
@@ -53,7 +48,7 @@ bool ns_per_unit(std::string_view unit, i128& ns, int& shift, std::string& why) 
 }  // namespace
 
 std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string& why) {
-  text = trim(text);
+  text = detail::trim_blanks(text);
   std::size_t i = 0;
   bool neg = false;
   if (i < text.size() && (text[i] == '-' || text[i] == '+')) neg = text[i++] == '-';
@@ -106,7 +101,7 @@ std::optional<std::int64_t> parse_duration_ns(std::string_view text, std::string
   }
   i128 per = 0;
   int shift = 0;
-  if (!ns_per_unit(trim(text.substr(i)), per, shift, why)) return std::nullopt;
+  if (!ns_per_unit(detail::trim_blanks(text.substr(i)), per, shift, why)) return std::nullopt;
   if (mant != 0 && per > kI128Max / mant) {
     why = "duration too large";
     return std::nullopt;

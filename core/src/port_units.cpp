@@ -1,9 +1,9 @@
 // Units of ports: a list of units shared evenly by a vector's elements, and the rule that
 // decides whether an output may feed an input (units.hpp).
 #include <algorithm>
-#include <cstdio>
 
 #include "pneuma/core/units.hpp"
+#include "text.hpp"
 
 namespace pneuma {
 
@@ -15,21 +15,9 @@ std::size_t count_entries(std::string_view unit) {
   return n;
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-  return s;
-}
-
 std::string_view entry(std::string_view unit, std::size_t k) {
   for (; k > 0; --k) unit.remove_prefix(unit.find(',') + 1);
-  return trim(unit.substr(0, unit.find(',')));
-}
-
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.12g", v);
-  return b;
+  return detail::trim_blanks(unit.substr(0, unit.find(',')));
 }
 
 }  // namespace
@@ -75,7 +63,7 @@ std::string unit_conflict(std::string_view out_unit, std::uint32_t out_size, int
     if (!(uo->dim == ui->dim))
       return at + std::string(o) + " (" + describe_dimension(uo->dim) + ") is not " + std::string(i) + " (" +
              describe_dimension(ui->dim) + ")";
-    return at + "1 " + std::string(o) + " is " + number(unit_ratio(*uo, *ui)) + " " + std::string(i) +
+    return at + "1 " + std::string(o) + " is " + detail::format_g12(unit_ratio(*uo, *ui)) + " " + std::string(i) +
            ", and a connection does not convert: declare the same unit or scale with a basic.gain";
   }
   return {};

@@ -1,14 +1,17 @@
 #include "pneuma/core/units.hpp"
 
+#include "text.hpp"
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 namespace pneuma {
 
 namespace {
+
+using detail::trim_blanks;
 
 constexpr Dimension dim(int m, int kg, int s, int A = 0, int K = 0, int mol = 0, int cd = 0, int rad = 0) {
   return Dimension{{static_cast<std::int8_t>(m), static_cast<std::int8_t>(kg), static_cast<std::int8_t>(s),
@@ -261,12 +264,6 @@ class Parser {
   std::string why_;
 };
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
-  return s;
-}
-
 double pow10(int e) {
   static constexpr double exact[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
@@ -301,7 +298,7 @@ std::string si_form(const Dimension& d) {
 
 }  // namespace
 
-std::optional<Unit> parse_unit(std::string_view text, std::string& why) { return Parser(trim(text)).run(why); }
+std::optional<Unit> parse_unit(std::string_view text, std::string& why) { return Parser(trim_blanks(text)).run(why); }
 
 std::string describe_dimension(const Dimension& d) {
   for (const auto& n : kNames)
@@ -321,7 +318,7 @@ bool known_unit(std::string_view unit) {
 }
 
 std::optional<Quantity> parse_quantity(std::string_view text) {
-  text = trim(text);
+  text = trim_blanks(text);
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   double v = 0.0;
   const char* first = text.data();
@@ -333,7 +330,7 @@ std::optional<Quantity> parse_quantity(std::string_view text) {
     if (text == "-.inf" || text == "-inf") return Quantity{-HUGE_VAL, ""};
     return std::nullopt;
   }
-  return Quantity{v, std::string(trim(std::string_view(ptr, static_cast<std::size_t>(last - ptr))))};
+  return Quantity{v, std::string(trim_blanks(std::string_view(ptr, static_cast<std::size_t>(last - ptr))))};
 }
 
 std::optional<double> convert_to(std::string_view text, const Unit& target, std::string_view target_name,
