@@ -109,12 +109,20 @@ constexpr Named kNames[] = {
     {dim(2, 0, -2, 0, -1), "specific gas constant"},
 };
 
-Unit times(Unit a, const Unit& b, int sign) {
-  for (std::size_t k = 0; k < a.dim.e.size(); ++k)
-    a.dim.e[k] = static_cast<std::int8_t>(a.dim.e[k] + sign * b.dim.e[k]);
+constexpr int kMaxExponent = 60;  // far beyond any physical unit, well inside int8_t
+
+// a·b^sign; false (a unchanged) when an exponent would pass kMaxExponent
+bool times(Unit& a, const Unit& b, int sign) {
+  Dimension d;
+  for (std::size_t k = 0; k < d.e.size(); ++k) {
+    const int e = a.dim.e[k] + sign * b.dim.e[k];
+    if (e > kMaxExponent || e < -kMaxExponent) return false;
+    d.e[k] = static_cast<std::int8_t>(e);
+  }
+  a.dim = d;
   a.factor = sign > 0 ? a.factor * b.factor : a.factor / b.factor;
   a.pow10 += sign * b.pow10;
-  return a;
+  return true;
 }
 
 bool is_space(char c) { return c == ' ' || c == '\t'; }
@@ -170,7 +178,7 @@ class Parser {
       skip();
       Unit rhs;
       if (!term(rhs, depth)) return false;
-      out = times(out, rhs, sign);
+      if (!times(out, rhs, sign)) return fail("unit '" + std::string(s_) + "' has too large a power");
     }
   }
 
@@ -195,11 +203,10 @@ class Parser {
       n = v;
     }
     if (n == 1) return true;
-    Unit base = out;
+    const Unit base = out;
     out = Unit{};
-    for (int k = 0; k < std::abs(n); ++k) out = times(out, base, n > 0 ? 1 : -1);
-    for (auto e : out.dim.e)
-      if (e > 60 || e < -60) return fail("unit '" + std::string(s_) + "' has too large a power");
+    for (int k = 0; k < std::abs(n); ++k)
+      if (!times(out, base, n > 0 ? 1 : -1)) return fail("unit '" + std::string(s_) + "' has too large a power");
     return true;
   }
 

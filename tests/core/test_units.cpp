@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "pneuma/core/units.hpp"
 
@@ -127,6 +129,10 @@ TEST(Units, RefusalsNameTheUnitGivenAndTheOneExpected) {
   EXPECT_NE(refusal("1m2", "m^2").find("write a power with '^' (m^2)"), std::string::npos);
   EXPECT_NE(refusal("1N*(m", "N*m").find("missing ')'"), std::string::npos);
   EXPECT_NE(refusal("1m^0", "m").find("whole power"), std::string::npos);
+  EXPECT_NE(refusal("1((m^9)^9)^9", "m").find("too large a power"), std::string::npos);
+  std::string many = "1m";
+  for (int k = 0; k < 200; ++k) many += "*m";
+  EXPECT_NE(refusal(many, "m").find("too large a power"), std::string::npos);
   EXPECT_NE(refusal("1mmin", "s").find("unknown unit 'mmin'"), std::string::npos);  // min takes no prefix
   EXPECT_NE(refusal("1N m", "N*m").find("unexpected 'm'"), std::string::npos);
   std::string why;
@@ -181,6 +187,36 @@ TEST(Units, AnOutputFeedsAnInputOnlyInTheSameUnit) {
   EXPECT_EQ(unit_conflict("N, N*m", 6, -1, "N, N*m", 6), "");
   EXPECT_EQ(unit_conflict("N, N*m", 6, -1, "N", 6), "element 3: N*m (torque or energy) is not N (force)");
   EXPECT_EQ(unit_conflict("m", 2, -1, "rad", 2), "m (length) is not rad (angle)");
+}
+
+// Random text of the parser's own characters: never a crash (ASan runs this too), and
+// whatever parses converts to itself exactly.
+TEST(Units, RandomUnitTextIsParsedOrRefusedNeverMisread) {
+  static const std::vector<std::string> pieces = {"m",        "k",        "N",    "s", "*",   "/",  "^",   "2",
+                                                  "-",        "(",        ")",    " ", "1",   "Pa", "rad", "\xC2\xB5",
+                                                  "\xC2\xB2", "\xC2\xB7", "\xC2", "%", "deg", "h",  "9",   "."};
+  std::uint64_t x = 88172645463325252ull;
+  int parsed = 0;
+  for (int n = 0; n < 20000; ++n) {
+    std::string text;
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    for (std::uint64_t len = 1 + x % 7, k = 0; k < len; ++k) {
+      x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+      text += pieces[x % pieces.size()];
+    }
+    std::string why;
+    const auto u = parse_unit(text, why);
+    if (!u) {
+      EXPECT_FALSE(why.empty()) << text;
+      continue;
+    }
+    ++parsed;
+    EXPECT_TRUE(same_unit(*u, *u)) << text;
+    const auto v = convert_to("3 " + text, *u, "", why);
+    ASSERT_TRUE(v.has_value()) << text << ": " << why;
+    EXPECT_NEAR(*v, 3.0, 1e-9) << text;
+  }
+  EXPECT_GT(parsed, 500);  // the alphabet makes real units often enough to mean something
 }
 
 TEST(Units, FormatsSecondsExactly) {
