@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "graph_fixture.hpp"
@@ -48,6 +47,11 @@ std::string at(const std::string& text, int line, const std::string& what) {
   return std::to_string(line) + ":" + std::to_string(col(text, line, what)) + ": ";
 }
 
+// `text` with the first `what` replaced by `with`
+std::string replaced(std::string text, const std::string& what, const std::string& with) {
+  return text.replace(text.find(what), what.size(), with);
+}
+
 // "LINE:COL: " of the value of `key` on the last line of `text`
 std::string value_at(const std::string& text, const std::string& key) {
   const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
@@ -65,7 +69,7 @@ TypeDescription describe(const std::string& type) {
 
 TEST(UnitChecks, ABlockDeclaringAnUnreadableUnitFailsToConfigure) {
   const std::string g = kHead + "  b: {type: test.bad_unit, params: {where: WHERE}, inputs: {u: 1}}\n";
-  auto with = [&](const std::string& where) { return std::regex_replace(g, std::regex("WHERE"), where); };
+  auto with = [&](const std::string& where) { return replaced(g, "WHERE", where); };
   EXPECT_EQ(only_error(with("param")),
             "4:3: block 'b' (test.bad_unit): parameter 'length' declares unit 'furlong', "
             "which pneuma cannot read: unknown unit 'furlong'");
@@ -148,7 +152,7 @@ TEST(UnitChecks, ASwapIsRefusedWhenTheNewBlocksUnitsDoNotMatchItsWires) {
                         "  b: {type: test.in_units, params: {in: m, out: N}, inputs: {u: a.y}}\n"
                         "  c: {type: test.in_units, params: {in: N}, inputs: {u: b.y}}\n"
                         "swaps:\n  - {at: 2ms, block: b, params: {SWAP}}\n";
-  auto with = [&](const std::string& p) { return std::regex_replace(g, std::regex("SWAP"), p); };
+  auto with = [&](const std::string& p) { return replaced(g, "SWAP", p); };
   EXPECT_TRUE(errors(with("in: m, out: kg*m/s^2")).empty());
   EXPECT_NE(only_error(with("in: mm"))
                 .find("swap of 'b' to test.in_units refused: input 'u' [mm] would read 'a.y' "
@@ -162,7 +166,7 @@ TEST(UnitChecks, ASwapIsRefusedWhenTheNewBlocksUnitsDoNotMatchItsWires) {
 
 TEST(UnitChecks, ExclusiveBoundsAreCheckedAndShown) {
   const std::string g = kHead + "  o: {type: test.ordered, params: {gain: VALUE}}\n";
-  auto with = [&](const std::string& v) { return std::regex_replace(g, std::regex("VALUE"), v); };
+  auto with = [&](const std::string& v) { return replaced(g, "VALUE", v); };
   EXPECT_EQ(only_error(with("0")),
             value_at(with("0"), "gain") + "block 'o' (test.ordered): parameter 'gain': value 0 is out of range (0, 1]");
   EXPECT_EQ(only_error(with("1.0001")), value_at(with("1.0001"), "gain") +
@@ -188,7 +192,7 @@ TEST(UnitChecks, ExclusiveBoundsAreCheckedAndShown) {
 
 TEST(UnitChecks, ARelationBetweenParametersIsReportedAtTheValueWithTheValues) {
   const std::string g = kHead + "  o: {type: test.ordered, params: {PARAMS}}\n";
-  auto with = [&](const std::string& p) { return std::regex_replace(g, std::regex("PARAMS"), p); };
+  auto with = [&](const std::string& p) { return replaced(g, "PARAMS", p); };
   EXPECT_EQ(only_error(with("lo: 200cm")), value_at(with("lo: 200cm"), "lo") +
                                                "block 'o' (test.ordered): parameters must satisfy lo <= mid <= hi; "
                                                "got lo = 2 m, mid = 0.5 m, hi = 1 m");
@@ -213,7 +217,7 @@ TEST(UnitChecks, ARelationBetweenParametersIsReportedAtTheValueWithTheValues) {
 
 TEST(UnitChecks, ABrokenRelationIsTheBlocksOwnConfigureError) {
   const std::string g = kHead + "  o: {type: test.ordered, params: {bad: BAD}}\n";
-  auto with = [&](const std::string& b) { return std::regex_replace(g, std::regex("BAD"), b); };
+  auto with = [&](const std::string& b) { return replaced(g, "BAD", b); };
   EXPECT_EQ(only_error(with("name")),
             "4:3: block 'o' (test.ordered): relation 'lo < nosuch' names 'nosuch', which is no number read before it");
   EXPECT_EQ(only_error(with("units")),
@@ -229,10 +233,20 @@ TEST(UnitChecks, ABrokenRelationIsTheBlocksOwnConfigureError) {
             "4:3: block 'o' (test.ordered): relation 'span < three' compares lists of different sizes");
 }
 
-TEST(UnitChecks, PluginsStateTheirOpenIntervalsAndRelationsInTheirSpecs) {
+// the ranges the docs wrote, (0, 1], and the checks configure used to make by hand
+TEST(UnitChecks, BasicBlocksStateTheirOpenIntervalsAndRelationsInTheirSpecs) {
+  EXPECT_NE(only_error("tick: 1ms\nblocks:\n  l: {type: basic.lowpass, params: {tau: 0}, inputs: {u: 1}}\n")
+                .find("parameter 'tau': value 0 is out of range (0, inf) s"),
+            std::string::npos);
+  EXPECT_NE(only_error("tick: 1ms\nblocks:\n  s: {type: basic.saturation, params: {lower: 2}, inputs: {u: 1}}\n")
+                .find("parameters must satisfy lower <= upper; got lower = 2, upper = 1"),
+            std::string::npos);
+}
+
+TEST(UnitChecks, ControlBlocksStateTheirOpenIntervalsAndRelationsInTheirSpecs) {
   const PluginLoader loader(pneuma::testing::test_options().plugin_paths);
-  if (!loader.locate("mfac") || !loader.locate("pneumatic")) GTEST_SKIP() << "mfac or pneumatic not built (asan preset)";
-  // the range the docs wrote, (0, 1], and the checks configure used to make by hand
+  if (!loader.locate("mfac") || !loader.locate("pneumatic"))
+    GTEST_SKIP() << "mfac or pneumatic not built (asan preset)";
   const std::string eta = "tick: 1ms\nblocks:\n  m: {type: mfac.psa, params: {eta: 0}}\n";
   EXPECT_EQ(only_error(eta),
             value_at(eta, "eta") + "block 'm' (mfac.psa): parameter 'eta': value 0 is out of range (0, 1]");
@@ -240,12 +254,6 @@ TEST(UnitChecks, PluginsStateTheirOpenIntervalsAndRelationsInTheirSpecs) {
   EXPECT_EQ(only_error(limits),
             value_at(limits, "u_min") +
                 "block 'm' (mfac.psa): parameters must satisfy u_min < u_max; got u_min = 1, u_max = 0.5");
-  EXPECT_NE(only_error("tick: 1ms\nblocks:\n  l: {type: basic.lowpass, params: {tau: 0}, inputs: {u: 1}}\n")
-                .find("parameter 'tau': value 0 is out of range (0, inf) s"),
-            std::string::npos);
-  EXPECT_NE(only_error("tick: 1ms\nblocks:\n  s: {type: basic.saturation, params: {lower: 2}, inputs: {u: 1}}\n")
-                .find("parameters must satisfy lower <= upper; got lower = 2, upper = 1"),
-            std::string::npos);
   EXPECT_NE(only_error("tick: 1ms\nblocks:\n  d: {type: pneumatic.differential, params: {p_mean: 5bar}, inputs: "
                        "{command: [0, 0]}}\n")
                 .find("parameters must satisfy p_min <= p_mean <= p_max; got p_min = 20000 Pa, p_mean = 500000 Pa, "
@@ -291,12 +299,11 @@ TEST(UnitChecks, SwapTimesAreWholeTicksOfTheGraphsOwnTick) {
   EXPECT_EQ(only_error(g), "2:10: swap time 5 ms is not a non-negative whole multiple of the tick (2 ms)");
   LoadOptions o;
   o.sets = {"tick=2ms"};
-  const std::string one = std::regex_replace(g, std::regex("tick: 2ms"), "tick: 1ms");
+  const std::string one = replaced(g, "tick: 2ms", "tick: 1ms");
   EXPECT_TRUE(errors(one).empty());
   EXPECT_EQ(only_error(one, o), "2:10: swap time 5 ms is not a non-negative whole multiple of the tick (2 ms)");
   // a whole number of ticks takes effect on that tick, not one rounded down
-  auto run = pneuma::testing::run_yaml(std::regex_replace(g, std::regex("5ms"), "4ms") +
-                                       "duration: 10ms\nlog: {signals: [amp.y]}\n");
+  auto run = pneuma::testing::run_yaml(replaced(g, "5ms", "4ms") + "duration: 10ms\nlog: {signals: [amp.y]}\n");
   const auto& y = run.column("amp.y");
   ASSERT_EQ(y.size(), 5u);
   EXPECT_EQ(y, (std::vector<double>{3, 3, 4, 4, 4}));
