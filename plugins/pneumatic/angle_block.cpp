@@ -1,24 +1,29 @@
 // pneumatic.angle — θ_r to the four muscle pressure references: per axis, feedforward
-// (inertia, viscous, gravity) + PID on the angle, turned into the antagonistic pair's
-// pressures by the inverse static muscle model at θ_r (model/angle_controller.hpp,
-// pneuma/model/antagonist.hpp). The outer loop of the cascade; pneumatic.pressure closes
-// the inner one.
-//   τ = J θ̈_r + b θ̇_r − τ_g(θ_r) + K_p e + K_i ∫e + K_d ė,  e = θ_r − θ
+// (inertia, viscous, dry friction, gravity) + PID on the angle, turned into the
+// antagonistic pair's pressures by the inverse static muscle model at θ_r
+// (model/angle_controller.hpp, pneuma/model/antagonist.hpp; docs/DESIGN.md §7). The outer
+// loop of the cascade; pneumatic.pressure closes the inner one.
+//   τ = J θ̈_r + b θ̇_r + τ_dry sat(θ̇_r/ω_s) − τ_g(θ_r) + K_p e + K_i ∫e + K_d ė,  e = θ_r − θ
 //   p_lo = p̄ − Δ, p_hi = p̄ + Δ,  Δ = (τ − p̄(c_lo + c_hi)) / (c_hi − c_lo)  at θ_r
-// Inputs   theta_ref double[2] rad (kinematics.inverse's θ), theta double[2] rad (measured)
+// In contact (the judger's flag) the *_contact gains apply and the motion feedforward fades
+// out: with eq. 7's x_r = x − Δx' the PID then acts on −Δx'/R, a force loop whose crossover
+// is ki_contact·(dV/dF_e)/(K_d R²); scale the contact gains with K_d to keep it.
+// Inputs   theta_ref double[2] rad (kinematics.inverse's θ), theta double[2] rad (measured),
+//          contact bool (impedance.judger)
 // Outputs  p_ref double[4] Pa gauge, m1 … m4 (muscle 2 raises θ_X, muscle 4 raises θ_Y)
 //          torque double[2] N·m asked of each pair; saturated bool[2] (the asked torque
 //          was out of reach within [p_min, p_max])
-// Parameters (gains for both axes): kp N·m/rad [0, 1000] 8; ki N·m/(rad·s) [0, 1e5] 60;
-//   kd N·m·s/rad [0, 10] 0.05 (and kp_contact, ki_contact, kd_contact: the gains while the
-//   contact input holds, default the free-space ones); i_limit N·m [0, 100] 1.5; i_band rad 2°; derivative_cutoff Hz [0.1, 500] 30;
-//   reference_cutoff Hz [0.1, 500] 15 (the filter giving θ̇_r, θ̈_r); p_mean Pa gauge 2.5 bar
-//   (co-contraction p̄); p_min 0.2 bar, p_max 3.8 bar gauge; feedforward model (nominal, not
-//   the plant's): inertia kg·m² 1.5e-3, viscous N·m·s/rad 0.02, coulomb N·m 0.02,
-//   friction_speed rad/s 0.2, braid_friction 0.2 (2/3 of the plant's 0.3: a friction that
-//   vanishes at contact must not be over-compensated), contact_fade s 40 ms, mass kg 0.3, com m 60 mm,
-//   gravity m/s²[3] (0, 0, −9.81), lever m 100 mm, alpha0, eps_max, r0, precontraction,
-//   l0 m[4], r_x, r_y as plant.wrist.
+// Parameters (gains for both axes): kp N·m/rad [0, 1000] 15; ki N·m/(rad·s) [0, 1e5] 60;
+//   kd N·m·s/rad [0, 10] 0.05; kp_contact 8, ki_contact 1000, kd_contact 0.05 (the gains
+//   while the contact input holds); i_limit N·m [0, 100] 1.5; i_band rad 2°;
+//   derivative_cutoff Hz [0.1, 500] 30; reference_cutoff Hz [0.1, 500] 15 (the filter giving
+//   θ̇_r, θ̈_r); p_mean Pa gauge 2 bar (co-contraction p̄); p_min 0.2 bar, p_max 3.3 bar gauge
+//   (p_min <= p_mean <= p_max); feedforward model (nominal, not the plant's): inertia kg·m²
+//   1.5e-3, viscous N·m·s/rad 0.02, coulomb N·m 0.02, friction_speed rad/s 0.2,
+//   braid_friction 0.2 (2/3 of the plant's 0.3: a friction that vanishes at contact must not
+//   be over-compensated), contact_fade s 40 ms, mass kg 0.3, com m 60 mm, gravity m/s²[3]
+//   (0, 0, −9.81), lever m 100 mm, alpha0, eps_max, r0, precontraction (< eps_max), l0 m[4],
+//   r_x, r_y as plant.wrist.
 #include <algorithm>
 #include <numbers>
 #include <string>
@@ -89,8 +94,8 @@ class AngleBlock final : public Block {
                                    .max = 1.0, .size = 4, .doc = "L0i of eq. 22"});
     const double r_x = c.real("r_x", {.def = 0.025, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_X pair"});
     const double r_y = c.real("r_y", {.def = 0.025, .unit = "m", .min = 1e-3, .max = 0.2, .doc = "eq. 22 radius, θ_Y pair"});
-    if (pre >= m.eps_max) c.error("parameter 'precontraction' must be below 'eps_max'");
-    if (!(p.p_min <= p.p_mean && p.p_mean <= p.p_max)) c.error("parameters must satisfy p_min <= p_mean <= p_max");
+    c.require("precontraction < eps_max");
+    c.require("p_min <= p_mean <= p_max");
     axes_[0].configure(p, model::AntagonistPair(m, r_x, l0[0], l0[1], pre));
     axes_[1].configure(p, model::AntagonistPair(m, r_y, l0[2], l0[3], pre));
     c.input("theta_ref", ref_, {.size = 2, .unit = "rad", .doc = "reference angles θ_r"});
