@@ -80,13 +80,13 @@ WorkingLaw read_working_law(Config& c) {
                                .doc = "working: adapt only while F > touch"});
   auto& b = w.bounds;
   b.alpha1_max = c.real("alpha1_max", {.def = 2.0, .unit = "N", .min = 0.0, .max = 1e3, .doc = "working: |α1| bound"});
-  b.alpha2_min = c.real("alpha2_min", {.def = 0.05, .min = 1e-6, .max = 1e3, .doc = "working: floor on α2"});
-  b.alpha2_max = c.real("alpha2_max", {.def = 3.0, .min = 1e-6, .max = 1e3, .doc = "working: ceiling on α2"});
+  b.alpha2_min = c.real("alpha2_min", {.def = 0.05, .max = 1e3, .above = 0.0, .doc = "working: floor on α2"});
+  b.alpha2_max = c.real("alpha2_max", {.def = 3.0, .max = 1e3, .above = 0.0, .doc = "working: ceiling on α2"});
   b.alpha3_max = c.real("alpha3_max", {.def = 1.0, .min = 0.0, .max = 1e3, .doc = "working: |α3| bound (1/N)"});
   b.alpha4_max = c.real("alpha4_max", {.def = 1.0, .min = 0.0, .max = 1e3, .doc = "working: α4 bound (1/N²)"});
   b.error_range = c.real("error_range", {.def = 10.0, .unit = "N", .min = 1e-3, .max = 1e4,
                                          .doc = "working: |F_e| range over which dV/dF_e is bounded"});
-  if (b.alpha2_max < b.alpha2_min) c.error("alpha2_max must be >= alpha2_min");
+  c.require("alpha2_min <= alpha2_max");
   return w;
 }
 
@@ -96,9 +96,9 @@ class HammersteinBlock final : public Block {
     HammersteinSettings s;
     s.base = read_settings(c, ports_, "mm");
     const bool working = s.base.mode == Mode::working;
-    const double k = c.real("K_d", {.def = 1e4, .unit = "N/m", .min = 0.0, .doc = "K' of the linear element"});
-    const double d = c.real("C_d", {.def = 5.0, .unit = "N*s/m", .min = 0.0, .doc = "C' of the linear element"});
-    const double m = c.real("M_d", {.def = 6.25e-4, .unit = "N*s^2/m", .min = 0.0, .doc = "M' of the linear element"});
+    const double k = c.real("K_d", {.def = 1e4, .unit = "N/m", .above = 0.0, .doc = "K' of the linear element"});
+    const double d = c.real("C_d", {.def = 5.0, .unit = "N*s/m", .above = 0.0, .doc = "C' of the linear element"});
+    const double m = c.real("M_d", {.def = 6.25e-4, .unit = "N*s^2/m", .above = 0.0, .doc = "M' of the linear element"});
     s.alpha0 = vec4(c.reals("alpha0", {.def = std::vector<double>{0, 0, 1, 0}, .size = 4,
                                        .doc = "initial [α4, α3, α2, α1] (eq. 12 order)"}));
     const bool values = c.choice("gamma_rule", {.def = "eq26", .choices = {"eq26", "values"},

@@ -33,7 +33,7 @@ class JudgerBlock final : public Block {
   void configure(Config& c) override {
     const bool paper = c.choice("mode", {.def = "working", .choices = {"working", "paper"},
                                          .doc = "paper: F ≠ 0; working: latched with hysteresis"}) == "paper";
-    const double enter = c.real("enter", {.def = 0.2, .unit = "N", .min = 0.0, .doc = "force that enters contact"});
+    const double enter = c.real("enter", {.def = 0.2, .unit = "N", .above = 0.0, .doc = "force that enters contact"});
     const double release = c.real("release", {.def = 0.25 * enter, .unit = "N", .min = 0.0,
                                               .doc = "below this force the surface may be gone (<= enter)"});
     const double leave = c.real("leave_margin", {.def = 0.0, .unit = "m", .min = 0.0,
@@ -45,7 +45,7 @@ class JudgerBlock final : public Block {
     axis_ = static_cast<int>(c.integer("axis", {.def = 1, .min = 0, .max = 1, .doc = "contact axis: 0 = θ_X, 1 = θ_Y"}));
     const auto d = c.integer("direction", {.def = 1, .min = -1, .max = 1, .doc = "+1: pushing along +s raises F"});
     if (d == 0) c.error("parameter 'direction' must be +1 or -1");
-    if (release > enter) c.error("parameter 'release' must not exceed 'enter'");
+    c.require("release <= enter", "below `release` the surface may be gone; above `enter` it is felt");
     judger_ = ContactJudger(paper ? ContactJudger::Mode::paper : ContactJudger::Mode::working, enter, release, leave,
                             release_margin, static_cast<int>(std::lround(release_time / c.period_s())),
                             static_cast<double>(d));
