@@ -28,6 +28,7 @@ void stop_with(int sig, const std::string& name) {
   const fs::path log = fs::temp_directory_path() / ("pneuma_sig_" + std::to_string(sig) + ".csv");
   const fs::path events = fs::temp_directory_path() / ("pneuma_sig_" + std::to_string(sig) + ".events.csv");
   fs::remove(events);
+  fs::remove(log);
   const fs::path err = fs::temp_directory_path() / ("pneuma_sig_" + std::to_string(sig) + ".err");
   const std::string exe = pneuma::testing::pneuma_exe();
   const std::string graph = std::string(PNEUMA_SOURCE_DIR) + "/configs/examples/demo.yaml";
@@ -40,7 +41,13 @@ void stop_with(int sig, const std::string& name) {
   argv.push_back(nullptr);
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // Signal only once the run is under way (its handlers are in place once rows reach the
+  // log): a fixed sleep raced the start-up on a loaded machine, where the default action
+  // of the signal killed the process before pneuma had installed its handlers.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  std::error_code ec;
+  while (std::chrono::steady_clock::now() < deadline && !(fs::exists(log, ec) && fs::file_size(log, ec) > 100000))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
