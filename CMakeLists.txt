@@ -26,7 +26,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wn
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)  # Boost.DLL is header-only with BOOST_DLL_USE_STD_FS
-find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)  # Debian: nlohmann-json3-dev
 find_package(Threads REQUIRED)
 
 include(cmake/Pneuma.cmake)

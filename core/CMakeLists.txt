@@ -36,12 +36,22 @@ add_library(pneuma_core STATIC
   src/swap.cpp
   src/control_server.cpp
   src/control_client.cpp
+  src/control_requests.cpp
+  src/events.cpp
+  src/json.cpp
+  src/progress.cpp
+  src/text.cpp
 )
 target_include_directories(pneuma_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_compile_definitions(pneuma_core PUBLIC BOOST_DLL_USE_STD_FS)
-# libyaml (the C parser) reads graph files: yaml-cpp's scanner alone took over a second for
-# 100 000 blocks. yaml-cpp stays public for the code that reads other YAML (job files).
+# libyaml (the C parser) reads every YAML file (graphs, job files) into core's located
+# tree (yaml_tree.hpp): yaml-cpp's scanner alone took over a second for 100 000 blocks.
 find_path(LIBYAML_INCLUDE_DIR yaml.h REQUIRED)
 find_library(LIBYAML_LIBRARY yaml REQUIRED)
 target_include_directories(pneuma_core PRIVATE ${LIBYAML_INCLUDE_DIR})
-target_link_libraries(pneuma_core PUBLIC pneuma_api yaml-cpp Threads::Threads ${CMAKE_DL_LIBS} PRIVATE ${LIBYAML_LIBRARY})
+# nlohmann-json (header-only) for every JSON pneuma reads or writes (core/json.hpp).
+target_link_libraries(pneuma_core PUBLIC pneuma_api nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS}
+  PRIVATE ${LIBYAML_LIBRARY})
+# The version of project() for `pneuma --version` and the files pneuma writes.
+configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/pneuma/core/version.hpp @ONLY)
+target_include_directories(pneuma_core PUBLIC ${PROJECT_BINARY_DIR}/generated)

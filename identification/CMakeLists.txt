@@ -15,9 +15,9 @@ add_library(pneuma_identify STATIC
   src/svg_plot.cpp
   src/outputs.cpp
   src/job.cpp
-  src/cmd_identify.cpp)
-target_include_directories(pneuma_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
-target_link_libraries(pneuma_identify PUBLIC pneuma_core Eigen3::Eigen
-  PRIVATE Ceres::ceres Boost::program_options yaml-cpp)
+  src/run_job.cpp)
+# The command's front-end is tools/cli/cmd_identify.cpp: it parses options into a Job and
+# calls run_job (job.hpp).
+target_include_directories(pneuma_identify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pneuma_identify PUBLIC pneuma_core Eigen3::Eigen PRIVATE Ceres::ceres)
 set_property(GLOBAL APPEND PROPERTY PNEUMA_BENCH_LIBS pneuma_identify)

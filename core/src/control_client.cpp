@@ -88,4 +88,16 @@ std::string control_request(const std::string& socket_path, const std::string& l
   return answer;
 }
 
+Json control_call(const std::string& socket_path, const Json& request, int timeout_ms) {
+  const std::string line = control_request(socket_path, json_text(request), timeout_ms);
+  // the client's own errors (no socket, no answer) are text; the server's answers JSON
+  if (line.rfind("error: ", 0) == 0) return {{"ok", false}, {"error", line.substr(7)}};
+  try {
+    Json a = Json::parse(line);
+    if (a.is_object() && a.contains("ok") && a["ok"].is_boolean()) return a;
+  } catch (const Json::parse_error&) {
+  }
+  return {{"ok", false}, {"error", "the answer from '" + socket_path + "' is no JSON object with \"ok\": " + line}};
+}
+
 }  // namespace pneuma

@@ -71,6 +71,35 @@ void print_description(std::ostream& os, const TypeDescription& d) {
   if (d.drives_actuators) os << "  drives actuators: goes to its safe state on a fault\n";
 }
 
+Json describe_json(const TypeDescription& d) {
+  auto port = [](const PortInfo& p) {
+    const char* kind = p.type.kind == Kind::real ? "real" : p.type.kind == Kind::integer ? "integer" : "boolean";
+    return Json{{"name", p.name}, {"type", to_string(p.type)}, {"kind", kind}, {"size", p.type.size},
+                {"unit", p.unit}, {"doc", p.doc}};
+  };
+  Json j = {{"type", d.name}, {"doc", d.doc}, {"library", {{"version", d.library_version}, {"path", d.library_path}}}};
+  j["inputs"] = Json::array();
+  for (const auto& p : d.inputs) j["inputs"].push_back(port(p));
+  j["outputs"] = Json::array();
+  for (const auto& p : d.outputs) {
+    Json o = port(p);
+    o["depends_on"] = Json::array();
+    for (std::size_t k : p.depends) o["depends_on"].push_back(d.inputs[k].name);
+    j["outputs"].push_back(std::move(o));
+  }
+  j["parameters"] = Json::array();
+  for (const auto& p : d.params) {
+    Json q = {{"name", p.name}, {"kind", p.kind}, {"unit", p.unit}, {"required", p.required}, {"doc", p.doc}};
+    q["default"] = p.required ? Json(nullptr) : Json(p.def);
+    q["range"] = p.range;
+    j["parameters"].push_back(std::move(q));
+  }
+  j["uses_update"] = d.uses_update;
+  j["drives_actuators"] = d.drives_actuators;
+  if (!d.error.empty()) j["error"] = d.error;
+  return j;
+}
+
 void print_dot(std::ostream& os, const Graph& g) {
   os << "digraph pneuma {\n  rankdir=LR;\n  node [shape=record, fontname=\"Helvetica\", fontsize=10];\n";
   const auto& blocks = g.blocks();

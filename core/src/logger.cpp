@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cstring>
@@ -70,6 +71,15 @@ void CsvSink::flush() {
   committed_ += n;
 }
 
+void CsvSink::close() {
+  if (fd_ < 0) return;
+  flush();
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0)
+    throw std::runtime_error("cannot write log file '" + path_ + "': " + std::strerror(errno) + " (when closing it)");
+}
+
 void MemorySink::header(const std::vector<std::string>& n) {
   names = n;
   columns.assign(n.size(), {});
@@ -91,11 +101,7 @@ void MemorySink::row(std::int64_t t_ns, std::span<const std::uint64_t> values, s
 Logger::Logger(std::vector<SignalRef> columns, std::int64_t tick_ns, std::int64_t period_ticks, LogSink& sink,
                FullPolicy policy, std::size_t capacity_rows)
     : cols_(std::move(columns)), tick_ns_(tick_ns), period_(period_ticks < 1 ? 1 : period_ticks), sink_(sink),
-      policy_(policy) {
-  capacity_ = 2;
-  while (capacity_ < capacity_rows) capacity_ <<= 1;
-  width_ = cols_.size() + 1;
-  ring_ = std::make_unique<std::uint64_t[]>(capacity_ * width_);
+      policy_(policy), ring_(capacity_rows, cols_.size() + 1) {
   for (const auto& c : cols_) kinds_.push_back(c.kind);
 }
 
@@ -132,10 +138,7 @@ void Logger::writer() {
   };
   for (;;) {
     const bool last = !running_.load(std::memory_order_acquire);
-    std::size_t t = tail_.load(std::memory_order_relaxed);
-    const std::size_t h = head_.load(std::memory_order_acquire);
-    for (; t != h; ++t) {
-      const std::uint64_t* r = &ring_[(t & (capacity_ - 1)) * width_];
+    for (const std::uint64_t* r; (r = ring_.read_slot()) != nullptr;) {
       const auto tick = static_cast<std::int64_t>(r[0]);
       if (failed) {
         lost_.fetch_add(1, std::memory_order_relaxed);  // the ring is still emptied: the run goes on
@@ -151,7 +154,7 @@ void Logger::writer() {
           fail(first_pending, e.what());
         }
       }
-      tail_.store(t + 1, std::memory_order_release);
+      ring_.release();
     }
     flush();  // caught up: hand the rows to the kernel
     if (last) break;
@@ -180,6 +183,12 @@ void Logger::stop() {
   if (!thread_.joinable()) return;
   running_.store(false, std::memory_order_release);
   thread_.join();
+  if (!error().empty()) return;  // the first error is the one to report
+  try {
+    sink_.close();
+  } catch (const std::exception& e) {
+    fail(-1, e.what());
+  }
 }
 
 }  // namespace pneuma

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include "pneuma/core/json.hpp"
+
 #include "pneuma/core/control_server.hpp"
 #include "pneuma/core/units.hpp"
 #include "runner_detail.hpp"
@@ -155,24 +157,31 @@ void run_paced(Graph& g, const RunOptions& o, TickRunner& tr, RunResult& r) {
 
 }  // namespace detail
 
+namespace {
+
+// Microseconds as doubles, written by the JSON library in the shortest form that reads
+// back to the same value (no six-digit rounding); strings escaped as JSON requires.
+Json histogram_json(const Histogram& h) {
+  auto u = [](std::int64_t ns) { return static_cast<double>(ns) / 1e3; };
+  return {{"count", h.count()},          {"min_us", u(h.min())},
+          {"median_us", u(h.quantile(0.5))}, {"p99_us", u(h.quantile(0.99))},
+          {"p999_us", u(h.quantile(0.999))}, {"max_us", u(h.max())},
+          {"mean_us", h.mean() / 1e3}};
+}
+
+}  // namespace
+
 std::string TimingStats::json() const {
-  std::ostringstream os;
-  os << "{\"scheduler\":\"" << scheduler << "\",\"executed\":" << executed << ",\"overruns\":" << overruns
-     << ",\"skipped\":" << skipped << ",\"wake_latency\":" << wake.json() << ",\"tick_exec\":" << tick.json()
-     << ",\"groups\":[";
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    os << (i ? "," : "") << "{\"name\":\"" << groups[i].name << "\",\"blocks\":[";
-    for (std::size_t k = 0; k < groups[i].blocks.size(); ++k) os << (k ? "," : "") << "\"" << groups[i].blocks[k] << "\"";
-    os << "],\"exec\":" << groups[i].exec.json() << "}";
-  }
-  os << "],\"blocks\":{";
-  for (std::size_t i = 0; i < blocks.size(); ++i) os << (i ? "," : "") << "\"" << blocks[i].first << "\":" << blocks[i].second.json();
-  os << "},\"overrun_ticks\":[";
-  for (std::size_t i = 0; i < overrun_ticks.size(); ++i) os << (i ? "," : "") << overrun_ticks[i];
-  os << "],\"warnings\":[";
-  for (std::size_t i = 0; i < warnings.size(); ++i) os << (i ? "," : "") << "\"" << warnings[i] << "\"";
-  os << "]}";
-  return os.str();
+  Json j = {{"scheduler", scheduler},          {"executed", executed},
+                      {"overruns", overruns},            {"skipped", skipped},
+                      {"wake_latency", histogram_json(wake)}, {"tick_exec", histogram_json(tick)}};
+  j["groups"] = Json::array();
+  for (const auto& g : groups) j["groups"].push_back({{"name", g.name}, {"blocks", g.blocks}, {"exec", histogram_json(g.exec)}});
+  j["blocks"] = Json::object();  // schedule order is kept in "groups"; here by name
+  for (const auto& [name, h] : blocks) j["blocks"][name] = histogram_json(h);
+  j["overrun_ticks"] = overrun_ticks;
+  j["warnings"] = warnings;
+  return json_text(j);
 }
 
 std::string TimingStats::report() const {
@@ -189,14 +198,7 @@ std::string TimingStats::report() const {
   return os.str();
 }
 
-std::string Histogram::json() const {
-  std::ostringstream os;
-  auto u = [](std::int64_t ns) { return static_cast<double>(ns) / 1e3; };
-  os << "{\"count\":" << count_ << ",\"min_us\":" << u(min()) << ",\"median_us\":" << u(quantile(0.5))
-     << ",\"p99_us\":" << u(quantile(0.99)) << ",\"p999_us\":" << u(quantile(0.999)) << ",\"max_us\":" << u(max_)
-     << ",\"mean_us\":" << mean() / 1e3 << "}";
-  return os.str();
-}
+std::string Histogram::json() const { return json_text(histogram_json(*this)); }
 
 std::string Histogram::summary() const {
   std::ostringstream os;

@@ -11,6 +11,7 @@
 
 #include "pneuma/core/control_server.hpp"
 #include "pneuma/core/files.hpp"
+#include "pneuma/core/progress.hpp"
 #include "pneuma/core/swap.hpp"
 #include "pneuma/core/units.hpp"
 #include "runner_detail.hpp"
@@ -73,32 +74,7 @@ std::vector<SignalRef> log_columns(const Graph& g, Diagnostics& diags) {
   return cols;
 }
 
-std::string events_csv(const Graph& g, const std::vector<Event>& events) {
-  std::string out = "t,tick,event,block,detail\n";
-  for (const auto& e : events) {
-    std::string d = e.detail;
-    for (auto& c : d)
-      if (c == '"') c = '\'';
-    out += format_seconds(e.tick * g.tick_ns()) + ',' + std::to_string(e.tick) + ',' + e.kind + ',' + e.block + ",\"" +
-           d + "\"\n";
-  }
-  return out;
-}
-
-void write_events(const std::string& path, const Graph& g, const std::vector<Event>& events) {
-  write_text_file(path, events_csv(g, events), "events file");
-}
-
 namespace detail {
-
-void progress_bar(double frac, double t_s, double total_s, double speed) {
-  const int width = 30;
-  const int fill = static_cast<int>(frac * width + 0.5);
-  std::fprintf(stderr, "\r%3d%% [", static_cast<int>(frac * 100 + 0.5));
-  for (int i = 0; i < width; ++i) std::fputc(i < fill ? '#' : ' ', stderr);
-  std::fprintf(stderr, "] t = %.3f / %.3f s  %.0fx real time ", t_s, total_s, speed);
-  std::fflush(stderr);
-}
 
 bool TickRunner::run_one(std::int64_t n, std::int64_t* block_ns) {
   try {
@@ -129,6 +105,8 @@ bool TickRunner::run_one(std::int64_t n, std::int64_t* block_ns) {
   }
   if (logger_) logger_->sample(n);
   r_.ticks = n + 1;
+  for (const auto& applied = g_.applied_swaps(); swaps_seen_ < applied.size(); ++swaps_seen_)
+    events_.post_swap(applied[swaps_seen_].first, applied[swaps_seen_].second);
   if (r_.faulted) {
     g_.enter_safe_state(r_.reason.c_str());
     if (logger_) logger_->sample(n + 1);  // the safe state, one tick later
@@ -160,67 +138,70 @@ void TickRunner::fail(std::int64_t n, const char* kind, const std::string& block
 RunResult run_graph(Graph& g, const RunOptions& o) {
   using clock = std::chrono::steady_clock;
   RunResult r;
+  EventLog memory_only;
+  EventLog& events = o.events ? *o.events : memory_only;
   std::unique_ptr<Logger> logger;
   if (o.sink) {
     logger = std::make_unique<Logger>(o.columns, g.tick_ns(), o.log_period_ticks, *o.sink,
                                       o.pacing == Pacing::none ? FullPolicy::wait : FullPolicy::drop,
                                       o.pacing == Pacing::none ? 8192 : 1 << 16);
-    logger->on_error = o.on_log_error;
+    Logger* lg = logger.get();
+    // on the writer's thread while the run goes on, or on this one when the close fails
+    logger->on_error = [&o, &events, &r, lg](const std::string& why) {
+      if (o.on_log_error) o.on_log_error(why);
+      const std::int64_t at = lg->error_tick();
+      events.record({at < 0 ? r.ticks : at, "log-error", "",
+                     why + (at < 0 ? "; the last rows may not be in the file" : "; the rows from this tick on are lost")});
+    };
     logger->start();
   }
   const auto t0 = clock::now();
+  events.watch_swaps(g);
   g.activate();
-  if (o.control) o.control->start();
-  detail::TickRunner tr(g, r, logger.get(), g.spec().nan_is_fault);
+  if (o.control) o.control->start(&events);
+  detail::TickRunner tr(g, r, logger.get(), events, g.spec().nan_is_fault);
   if (o.pacing != Pacing::none) {
     detail::run_paced(g, o, tr, r);
   } else {
-    bool drew = false;
+    ProgressBar bar("", o.progress);
     const double total_s = static_cast<double>(o.ticks) * g.tick_s();
+    auto draw = [&] {
+      const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+      const double t = static_cast<double>(r.ticks) * g.tick_s();
+      char detail[96];
+      std::snprintf(detail, sizeof detail, "t = %.3f / %.3f s  %.0fx real time", t, total_s, wall > 0 ? t / wall : 0.0);
+      bar.update(total_s > 0 ? t / total_s : 1.0, detail);
+      return wall;
+    };
+    bool drew = false;
     for (std::int64_t n = 0; n < o.ticks; ++n) {
       if (o.control) {
         o.control->on_tick_boundary();
         o.control->ticks.store(n, std::memory_order_relaxed);
       }
       if (!tr.run_one(n)) break;
-      if (o.progress && (n & 1023) == 1023) {
-        const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-        if (wall > 1.0) {
-          const double t = static_cast<double>(n + 1) * g.tick_s();
-          detail::progress_bar(t / total_s, t, total_s, t / wall);
-          drew = true;
-        }
+      // after one second of wall time, so that short runs print nothing
+      if (o.progress && (n & 1023) == 1023 && std::chrono::duration<double>(clock::now() - t0).count() > 1.0) {
+        draw();
+        drew = true;
       }
     }
-    if (drew) {
-      const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-      const double t = static_cast<double>(r.ticks) * g.tick_s();
-      detail::progress_bar(total_s > 0 ? t / total_s : 1.0, t, total_s, wall > 0 ? t / wall : 0.0);
-      std::fputc('\n', stderr);
-    }
+    if (drew) draw();
   }
-  if (o.control) {
-    o.control->stop();
-    for (auto& e : o.control->events()) r.events.push_back(std::move(e));
-  }
+  // the fault or the stop the loop ended with, now that the safe state is entered
+  for (auto& e : r.events) events.record(std::move(e));
+  r.events.clear();
+  if (o.control) o.control->stop();
   g.deactivate();
-  for (const auto& [tick, plan] : g.applied_swaps()) {
-    const bool refused = plan->refused.load();
-    r.events.push_back({tick, refused ? "swap-refused" : "swap", g.blocks()[plan->block_index].name,
-                        (refused ? "refused while a safety trip was active: " : "") + std::string("from ") +
-                            (refused ? plan->to.empty() ? "?" : g.blocks()[plan->block_index].type : plan->from) +
-                            " to " + plan->to});
-  }
+  events.stop_watching();
   if (logger) {
     logger->stop();
     r.rows = logger->written();
     r.dropped = logger->dropped();
     r.log_error = logger->error();
     r.log_lost = logger->lost();
-    if (!r.log_error.empty())
-      r.events.push_back({std::max<std::int64_t>(0, logger->error_tick()), "log-error", "",
-                          r.log_error + "; " + std::to_string(r.log_lost) + " rows from this tick on are lost"});
   }
+  r.events = events.events();
   std::stable_sort(r.events.begin(), r.events.end(), [](const Event& a, const Event& b) { return a.tick < b.tick; });
   r.wall_s = std::chrono::duration<double>(clock::now() - t0).count();
   return r;

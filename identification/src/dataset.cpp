@@ -1,3 +1,4 @@
+#include "pneuma/core/text.hpp"
 #include "pneuma/ident/dataset.hpp"
 
 #include <algorithm>
@@ -14,16 +15,6 @@ std::vector<std::string> needed_columns(const DataOptions& o) {
   return v;
 }
 
-namespace {
-
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
-
-}  // namespace
-
 Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::size_t min_samples) {
   Experiment e;
   e.file = table.file;
@@ -34,7 +25,7 @@ Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::siz
     const double t = o.time_scale * tcol[i];
     if (i > 0 && !(tcol[i] > tcol[i - 1]))
       throw InputError(located(table.file, table.lines[i], tfield,
-                               "time does not increase: " + num(tcol[i]) + " after " + num(tcol[i - 1]) +
+                               "time does not increase: " + format_number(tcol[i], 9) + " after " + format_number(tcol[i - 1], 9) +
                                    " on line " + std::to_string(table.lines[i - 1]) +
                                    " (rows must be in strictly increasing time)"));
     if (t >= o.t_begin && t <= o.t_end) {
@@ -44,7 +35,7 @@ Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::siz
   }
   if (first > last || last - first + 1 < min_samples)
     throw InputError(located(table.file, 0, 0,
-                             "the time range [" + num(o.t_begin) + ", " + num(o.t_end) + "] s holds " +
+                             "the time range [" + format_number(o.t_begin, 9) + ", " + format_number(o.t_end, 9) + "] s holds " +
                                  std::to_string(first > last ? 0 : last - first + 1) + " samples; at least " +
                                  std::to_string(min_samples) + " are needed"));
   std::vector<double> t(tcol.begin() + first, tcol.begin() + last + 1);
@@ -66,7 +57,7 @@ Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::siz
   if (o.resample_s > 0.0) {
     const std::size_t m = static_cast<std::size_t>(std::floor((t.back() - t.front()) / o.resample_s + 1e-9)) + 1;
     if (m < min_samples)
-      throw InputError(located(table.file, 0, 0, "resampling at " + num(o.resample_s) + " s leaves " +
+      throw InputError(located(table.file, 0, 0, "resampling at " + format_number(o.resample_s, 9) + " s leaves " +
                                                      std::to_string(m) + " samples; at least " +
                                                      std::to_string(min_samples) + " are needed"));
     std::vector<double> tn(m);
@@ -79,15 +70,15 @@ Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::siz
     for (std::size_t i = 0; i < steps.size(); ++i)
       if (std::abs(steps[i] - dt_med) > std::max(tol, 1e-3 * dt_med))
         throw InputError(located(table.file, table.lines[first + i + 1], tfield,
-                                 "irregular time step: " + num(steps[i]) + " s where the record steps " +
-                                     num(dt_med) + " s (give a resampling period, --resample)"));
+                                 "irregular time step: " + format_number(steps[i], 9) + " s where the record steps " +
+                                     format_number(dt_med, 9) + " s (give a resampling period, --resample)"));
     e.t = std::move(t);
     e.dt = dt_med;
   }
   if (o.lowpass_hz > 0.0) {
     if (o.lowpass_hz >= 0.5 / e.dt)
-      throw InputError(located(table.file, 0, 0, "low-pass cutoff " + num(o.lowpass_hz) +
-                                                     " Hz is not below the Nyquist frequency " + num(0.5 / e.dt) +
+      throw InputError(located(table.file, 0, 0, "low-pass cutoff " + format_number(o.lowpass_hz, 9) +
+                                                     " Hz is not below the Nyquist frequency " + format_number(0.5 / e.dt, 9) +
                                                      " Hz"));
     for (auto& [role, v] : raw) v = lowpass_zero_phase(v, e.dt, o.lowpass_hz);
   }

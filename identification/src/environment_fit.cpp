@@ -1,3 +1,4 @@
+#include "pneuma/core/text.hpp"
 #include "pneuma/ident/environment_fit.hpp"
 
 #include <algorithm>
@@ -192,12 +193,6 @@ Guess initial_guess(const std::vector<std::vector<Sample>>& est, const std::vect
   return best;
 }
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
 }  // namespace
 
 FitResult fit_environment(const std::vector<Experiment>& data, const EnvOptions& o) {
@@ -251,7 +246,7 @@ FitResult fit_environment(const std::vector<Experiment>& data, const EnvOptions&
   if (contact.size() < need)
     throw InputError("too little contact data to identify the " + std::string(lin ? "linear" : "cubic") +
                      " model with " + std::to_string(n_free) + " free parameters: " + std::to_string(contact.size()) +
-                     " estimation samples have F > " + num(thr) + " N, at least " + std::to_string(need) +
+                     " estimation samples have F > " + format_number(thr) + " N, at least " + std::to_string(need) +
                      " are needed (20 per parameter, ≥ 50); record longer contact or fix parameters");
   const Guess g0 = initial_guess(est, contact, o);
   double k0 = g0.k_lin, k3_0 = g0.k_cub, c0 = g0.c, m0 = g0.m, xe0 = g0.xe;

@@ -1,180 +1,281 @@
 #include "pneuma/ident/job.hpp"
 
+#include <cmath>
 #include <filesystem>
-#include <set>
-
-#include <yaml-cpp/yaml.h>
+#include <optional>
 
 #include "pneuma/core/files.hpp"
+#include "pneuma/core/text.hpp"
 #include "pneuma/core/units.hpp"
 #include "pneuma/core/yaml_tree.hpp"
 
 namespace pneuma::ident {
 
-double parse_scale(const std::string& text, const std::string& what) {
-  try {
-    std::size_t pos = 0;
-    const double v = std::stod(text, &pos);
-    if (pos == text.size() && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  for (const char* target : {"m", "N", "s"}) {
-    std::string why;
-    if (auto v = convert_to("1" + text, target, why)) return *v;
-  }
-  throw InputError(what + ": '" + text + "' is neither a number nor a length, force or time unit (e.g. 0.1, mm, kN, ms)");
+double parse_value(const std::string& text, const std::string& unit, const std::string& what) {
+  std::string why;
+  if (const auto v = convert_to(text, unit, why); v && std::isfinite(*v)) return *v;
+  if (why.empty()) why = "not a finite number";
+  throw InputError(what + ": '" + text + "': " + why);
+}
+
+double parse_scale(const std::string& text, const std::string& si_unit, const std::string& what) {
+  // a unit alone is one of it ("mm" = 1 mm); a number, with or without a unit, is itself
+  const std::string q = parse_quantity(text) ? text : "1 " + text;
+  std::string why;
+  if (const auto v = convert_to(q, si_unit, why); v && std::isfinite(*v)) return *v;
+  throw InputError(what + ": '" + text + "' is no scale to " + si_unit + " (" + (why.empty() ? "not finite" : why) +
+                   "); give a number (0.1), a quantity (10mm) or a unit (mm)");
+}
+
+const char* role_unit(const std::string& role) {
+  return role == "x" || role == "y" ? "m" : role == "t" ? "s" : "N";
 }
 
 namespace {
 
+// Reads typed values out of the job file's tree; every error goes to `d`, located.
 struct Reader {
-  std::string file;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
-    const YAML::Mark m = n.Mark();
-    throw InputError(located(file, m.line + 1, m.column + 1, what));
+  Diagnostics& d;
+  void fail(const YNode& n, const std::string& what) const { d.error(n.loc, what); }
+  bool scalar(const YNode& n, const std::string& key, const char* what) const {
+    if (n.is_scalar()) return true;
+    fail(n, "'" + key + "' must be " + what + ", not " + n.type_name());
+    return false;
   }
-  double real(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, "'" + key + "' must be a number");
+  std::optional<double> real(const YNode& n, const std::string& key, const std::string& unit) const {
+    if (!scalar(n, key, unit.empty() ? "a number" : ("a number in " + unit).c_str())) return std::nullopt;
     try {
-      return parse_scale(n.Scalar(), "'" + key + "'");
+      return parse_value(n.scalar, unit, "'" + key + "'");
     } catch (const InputError& e) {
       fail(n, e.what());
     }
+    return std::nullopt;
   }
-  int integer(const YAML::Node& n, const std::string& key) const {
-    const double v = real(n, key);
-    if (v != std::floor(v)) fail(n, "'" + key + "' must be a whole number (got " + n.Scalar() + ")");
-    return static_cast<int>(v);
-  }
-  bool flag(const YAML::Node& n, const std::string& key) const {
-    bool b = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b)) fail(n, "'" + key + "' must be true or false");
-    return b;
-  }
-  std::string text(const YAML::Node& n, const std::string& key, std::initializer_list<const char*> choices = {}) const {
-    if (!n.IsScalar()) fail(n, "'" + key + "' must be a string");
-    if (choices.size() == 0) return n.Scalar();
-    std::string list;
-    for (const char* c : choices) {
-      if (n.Scalar() == c) return n.Scalar();
-      list += std::string(list.empty() ? "" : ", ") + c;
+  std::optional<int> integer(const YNode& n, const std::string& key) const {
+    const auto v = real(n, key, "");
+    if (v && (*v != std::floor(*v) || std::abs(*v) > 1e9)) {
+      fail(n, "'" + key + "' must be a whole number (got " + n.scalar + ")");
+      return std::nullopt;
     }
-    fail(n, "'" + key + "' is '" + n.Scalar() + "'; accepted: " + list);
+    if (v) return static_cast<int>(*v);
+    return std::nullopt;
   }
-  /// Map entries, duplicates rejected (yaml-cpp accepts them silently).
-  struct Entry {
-    std::string key;
-    YAML::Node key_node, value;
-  };
-  std::vector<Entry> entries(const YAML::Node& n, const std::string& what) const {
-    if (!n.IsMap()) fail(n, what + " must be a mapping of key: value");
-    std::vector<Entry> out;
-    std::set<std::string> seen;
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (!seen.insert(k).second) fail(it->first, "duplicate key '" + k + "' in " + what);
-      out.push_back({k, it->first, it->second});
-    }
-    return out;
+  std::optional<bool> flag(const YNode& n, const std::string& key) const {
+    if (!scalar(n, key, "true or false")) return std::nullopt;
+    for (const char* t : {"true", "True", "TRUE", "yes", "Yes", "on"})
+      if (n.scalar == t) return true;
+    for (const char* f : {"false", "False", "FALSE", "no", "No", "off"})
+      if (n.scalar == f) return false;
+    fail(n, "'" + key + "' must be true or false (got '" + n.scalar + "')");
+    return std::nullopt;
+  }
+  std::optional<std::string> text(const YNode& n, const std::string& key, std::vector<std::string> choices = {}) const {
+    if (!scalar(n, key, "a string")) return std::nullopt;
+    if (choices.empty()) return n.scalar;
+    for (const auto& c : choices)
+      if (n.scalar == c) return n.scalar;
+    fail(n, "'" + key + "' is '" + n.scalar + "'; accepted: " + join(choices));
+    return std::nullopt;
+  }
+  bool map(const YNode& n, const std::string& what) const {
+    if (n.is_map()) return true;
+    fail(n, what + " must be a mapping of key: value, not " + n.type_name());
+    return false;
   }
 };
+
+template <class T, class F>
+void assign(const std::optional<T>& v, F&& f) {
+  if (v) f(*v);
+}
+
+const std::vector<std::string> kKeys = {
+    "model",     "files",     "columns",  "from",     "to",           "resample",     "lowpass",
+    "validation", "knots",    "bilateral", "sg_window", "contact_threshold", "fix",     "init",
+    "loss",      "loss_scale", "max_iterations", "normalise", "length_unit", "segment", "continuity",
+    "out",       "block",     "lever",    "axis",     "plots",        "progress",     "min_fit"};
+
+void read_columns(const Reader& rd, const YNode& v, Job& job) {
+  if (!rd.map(v, "'columns'")) return;
+  for (const auto& [role_key, spec] : v.map) {
+    const std::string& role = role_key.scalar;
+    if (role != "t" && role != "x" && role != "f" && role != "u" && role != "y") {
+      rd.fail(role_key, "unknown column role '" + role + "' (accepted: t, x, f, u, y)");
+      continue;
+    }
+    Channel ch;
+    if (spec.is_scalar()) {
+      ch.column = spec.scalar;
+    } else if (rd.map(spec, "column '" + role + "'")) {
+      for (const auto& [ck, cv] : spec.map) {
+        if (ck.scalar == "column") assign(rd.text(cv, "column"), [&](const std::string& s) { ch.column = s; });
+        else if (ck.scalar == "scale") {
+          if (rd.scalar(cv, "scale", "a number or a unit")) try {
+              ch.scale = parse_scale(cv.scalar, role_unit(role), "'scale'");
+            } catch (const InputError& e) {
+              rd.fail(cv, e.what());
+            }
+        } else if (ck.scalar == "offset") assign(rd.real(cv, "offset", role_unit(role)), [&](double x) { ch.offset = x; });
+        else rd.fail(ck, "unknown key '" + ck.scalar + "' in column '" + role + "' (accepted: column, scale, offset)");
+      }
+    } else {
+      continue;
+    }
+    if (ch.column.empty()) {
+      rd.fail(spec, "column '" + role + "' names no column");
+      continue;
+    }
+    if (role == "t") {
+      job.data.time_column = ch.column;
+      job.data.time_scale = ch.scale;
+    } else {
+      job.data.channels[role] = ch;
+    }
+  }
+}
 
 }  // namespace
 
 void read_job_file(const std::string& path, Job& job) {
-  Reader rd{path};
-  YAML::Node root;
+  Diagnostics d;
+  YNode root;
   try {
-    // a regular file of bounded size (never a FIFO or /dev/zero); yaml-cpp's nodes share
-    // an alias's target, and the reader walks only the keys it knows, so aliases cost nothing
-    root = YAML::Load(read_regular_file(path, kMaxYamlBytes, "job file"));
-  } catch (const YAML::Exception& e) {
-    throw InputError(located(path, e.mark.line + 1, e.mark.column + 1, e.msg));
+    // a regular file of bounded size (never a FIFO or /dev/zero), parsed with the graphs'
+    // limits on nodes and aliases
+    root = parse_yaml(read_regular_file(path, kMaxYamlBytes, "job file"), path, d);
   } catch (const std::runtime_error& e) {
     throw InputError(located(path, 0, 0, e.what()));
   }
+  const Reader rd{d};
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
   auto rel = [&](const std::string& f) {
     const std::filesystem::path p(f);
     return p.is_absolute() ? f : (base / p).lexically_normal().string();
   };
-  for (const auto& [k, key, v] : rd.entries(root, "the job file")) {
-    if (k == "model") job.model = rd.text(v, k, {"linear", "cubic", "hammerstein"});
+  auto both = [&](auto fn) {
+    fn(job.env.control);
+    fn(job.ham.control);
+  };
+  if (d.empty() && !root.is_map()) rd.fail(root, "the job file must be a mapping of key: value, not " + std::string(root.type_name()));
+  for (const auto& [key, v] : root.map) {
+    const std::string& k = key.scalar;
+    if (k == "model") assign(rd.text(v, k, {"linear", "cubic", "hammerstein"}), [&](const std::string& s) { job.model = s; });
     else if (k == "files") {
       job.files.clear();
-      if (v.IsScalar()) job.files.push_back(rel(v.Scalar()));
-      else if (v.IsSequence())
-        for (const auto& f : v) job.files.push_back(rel(rd.text(f, "files[]")));
+      if (v.is_scalar()) job.files.push_back(rel(v.scalar));
+      else if (v.is_seq())
+        for (const auto& f : v.seq) assign(rd.text(f, "files[]"), [&](const std::string& s) { job.files.push_back(rel(s)); });
       else rd.fail(v, "'files' must be a file name or a list of them");
-    } else if (k == "columns") {
-      for (const auto& [role, role_key, spec] : rd.entries(v, "'columns'")) {
-        static const std::set<std::string> roles{"t", "x", "f", "u", "y"};
-        if (!roles.count(role)) rd.fail(role_key, "unknown column role '" + role + "' (accepted: t, x, f, u, y)");
-        Channel ch;
-        if (spec.IsScalar()) ch.column = spec.Scalar();
-        else
-          for (const auto& [ck, ck_node, cv] : rd.entries(spec, "column '" + role + "'")) {
-            if (ck == "column") ch.column = rd.text(cv, ck);
-            else if (ck == "scale") ch.scale = rd.real(cv, ck);
-            else if (ck == "offset") ch.offset = rd.real(cv, ck);
-            else rd.fail(ck_node, "unknown key '" + ck + "' in column '" + role + "' (accepted: column, scale, offset)");
-          }
-        if (ch.column.empty()) rd.fail(spec, "column '" + role + "' names no column");
-        if (role == "t") {
-          job.data.time_column = ch.column;
-          job.data.time_scale = ch.scale;
-        } else {
-          job.data.channels[role] = ch;
-        }
-      }
-    } else if (k == "from") job.data.t_begin = rd.real(v, k);
-    else if (k == "to") job.data.t_end = rd.real(v, k);
+    } else if (k == "columns") read_columns(rd, v, job);
+    else if (k == "from") assign(rd.real(v, k, "s"), [&](double x) { job.data.t_begin = x; });
+    else if (k == "to") assign(rd.real(v, k, "s"), [&](double x) { job.data.t_end = x; });
     else if (k == "resample") {
-      job.data.resample_s = rd.real(v, k);
-      if (!(job.data.resample_s > 0.0)) rd.fail(v, "'resample' must be a period > 0 s (e.g. 0.001); leave it out to keep the log's own step");
+      assign(rd.real(v, k, "s"), [&](double x) {
+        if (x > 0.0) job.data.resample_s = x;
+        else rd.fail(v, "'resample' must be a period > 0 s (e.g. 0.001); leave it out to keep the log's own step");
+      });
     } else if (k == "lowpass") {
-      job.data.lowpass_hz = rd.real(v, k);
-      if (!(job.data.lowpass_hz > 0.0)) rd.fail(v, "'lowpass' must be a cutoff > 0 Hz; leave it out for no filter");
+      assign(rd.real(v, k, "Hz"), [&](double x) {
+        if (x > 0.0) job.data.lowpass_hz = x;
+        else rd.fail(v, "'lowpass' must be a cutoff > 0 Hz; leave it out for no filter");
+      });
     } else if (k == "min_fit") {
-      job.min_fit = rd.real(v, k);
-      if (!(job.min_fit <= 100.0)) rd.fail(v, "'min_fit' is a fit % of at most 100");
-    }
-    else if (k == "validation") job.env.control.validation = job.ham.control.validation = rd.real(v, k);
-    else if (k == "knots") job.env.stiffness_knots = rd.integer(v, k);
-    else if (k == "bilateral") job.env.unilateral = !rd.flag(v, k);
-    else if (k == "sg_window") job.env.sg_window = rd.integer(v, k);
-    else if (k == "contact_threshold") job.env.contact_threshold_n = rd.real(v, k);
+      assign(rd.real(v, k, ""), [&](double x) {
+        if (x <= 100.0) job.min_fit = x;
+        else rd.fail(v, "'min_fit' is a fit % of at most 100");
+      });
+    } else if (k == "validation") assign(rd.real(v, k, ""), [&](double x) { both([&](auto& c) { c.validation = x; }); });
+    else if (k == "knots") assign(rd.integer(v, k), [&](int x) { job.env.stiffness_knots = x; });
+    else if (k == "bilateral") assign(rd.flag(v, k), [&](bool b) { job.env.unilateral = !b; });
+    else if (k == "sg_window") assign(rd.integer(v, k), [&](int x) { job.env.sg_window = x; });
+    else if (k == "contact_threshold") assign(rd.real(v, k, "N"), [&](double x) { job.env.contact_threshold_n = x; });
     else if (k == "fix" || k == "init") {
-      auto& env_m = k == "fix" ? job.env.fixed : job.env.init;
-      auto& ham_m = k == "fix" ? job.ham.fixed : job.ham.init;
-      for (const auto& [name, name_key, val] : rd.entries(v, "'" + k + "'")) env_m[name] = ham_m[name] = rd.real(val, name);
-    } else if (k == "loss") job.env.control.loss = job.ham.control.loss = rd.text(v, k, {"none", "huber", "cauchy", "soft_l1"});
-    else if (k == "loss_scale") job.env.control.loss_scale = job.ham.control.loss_scale = rd.real(v, k);
-    else if (k == "max_iterations") job.env.control.max_iterations = job.ham.control.max_iterations = rd.integer(v, k);
+      if (rd.map(v, "'" + k + "'"))
+        for (const auto& [name, val] : v.map)
+          if (rd.scalar(val, name.scalar, "a number")) job.settings.push_back({name.scalar, val.scalar, k == "fix", val.loc, ""});
+    } else if (k == "loss")
+      assign(rd.text(v, k, {"none", "huber", "cauchy", "soft_l1"}), [&](const std::string& s) { both([&](auto& c) { c.loss = s; }); });
+    else if (k == "loss_scale") assign(rd.real(v, k, ""), [&](double x) { both([&](auto& c) { c.loss_scale = x; }); });
+    else if (k == "max_iterations") assign(rd.integer(v, k), [&](int x) { both([&](auto& c) { c.max_iterations = x; }); });
     else if (k == "normalise")
-      job.ham.normalisation = rd.text(v, k, {"alpha2", "mass"}) == "mass" ? Normalisation::mass : Normalisation::alpha2;
-    else if (k == "length_unit") job.ham.length_unit = job.target.length_unit = rd.text(v, k, {"m", "mm"});
-    else if (k == "segment") job.ham.segment_samples = rd.integer(v, k);
-    else if (k == "continuity") job.ham.continuity_weight = rd.real(v, k);
-    else if (k == "out") job.out_dir = rel(rd.text(v, k));
-    else if (k == "block") job.target.block = rd.text(v, k);
-    else if (k == "lever") job.target.lever_m = rd.real(v, k);
-    else if (k == "axis") job.target.axis = rd.text(v, k, {"x", "y"}) == "y" ? 1 : 0;
-    else if (k == "plots") job.plots = rd.flag(v, k);
+      assign(rd.text(v, k, {"alpha2", "mass"}), [&](const std::string& s) {
+        job.ham.normalisation = s == "mass" ? Normalisation::mass : Normalisation::alpha2;
+      });
+    else if (k == "length_unit")
+      assign(rd.text(v, k, {"m", "mm"}), [&](const std::string& s) { job.ham.length_unit = job.target.length_unit = s; });
+    else if (k == "segment") assign(rd.integer(v, k), [&](int x) { job.ham.segment_samples = x; });
+    else if (k == "continuity") assign(rd.real(v, k, ""), [&](double x) { job.ham.continuity_weight = x; });
+    else if (k == "out") assign(rd.text(v, k), [&](const std::string& s) { job.out_dir = rel(s); });
+    else if (k == "block") assign(rd.text(v, k), [&](const std::string& s) { job.target.block = s; });
+    else if (k == "lever") assign(rd.real(v, k, "m"), [&](double x) { job.target.lever_m = x; });
+    else if (k == "axis") assign(rd.text(v, k, {"x", "y"}), [&](const std::string& s) { job.target.axis = s == "y" ? 1 : 0; });
+    else if (k == "plots") assign(rd.flag(v, k), [&](bool b) { job.plots = b; });
     else if (k == "progress") {
-      job.progress_auto = false;
-      job.env.control.progress = job.ham.control.progress = rd.flag(v, k);
+      assign(rd.flag(v, k), [&](bool b) {
+        job.progress_auto = false;
+        both([&](auto& c) { c.progress = b; });
+      });
     } else
-      rd.fail(key, "unknown key '" + k +
-                       "' (accepted: model, files, columns, from, to, resample, lowpass, validation, knots, bilateral, "
-                       "sg_window, contact_threshold, fix, init, loss, loss_scale, max_iterations, normalise, "
-                       "length_unit, segment, continuity, out, block, lever, axis, plots, progress, min_fit)");
+      rd.fail(key, "unknown key '" + k + "' (accepted: " + join(kKeys) + ")");
+  }
+  if (!d.empty()) {
+    std::string all = d.str();
+    if (!all.empty() && all.back() == '\n') all.pop_back();
+    throw InputError(all);
   }
 }
+
+namespace {
+
+// The unit a fixed or initial value of `name` is given in: SI for the environment, the
+// model's length unit for the Hammerstein element; "?" for a name of no model.
+std::string param_unit(std::string name, bool hammerstein, const std::string& lu) {
+  if (const auto b = name.find('['); b != std::string::npos) name.resize(b);  // K_e[2]: a knot
+  if (!hammerstein) {
+    if (name == "K_e") return "N/m";
+    if (name == "K3_e") return "N/m^3";
+    if (name == "C_e") return "N*s/m";
+    if (name == "M_e") return "kg";
+    if (name == "x_e") return "m";
+    return "?";
+  }
+  if (name == "alpha4") return "1/N^2";
+  if (name == "alpha3") return "1/N";
+  if (name == "alpha2") return "";
+  if (name == "alpha1") return "N";
+  if (name == "M") return "N*s^2/" + lu;
+  if (name == "C") return "N*s/" + lu;
+  if (name == "K") return "N/" + lu;
+  return "?";
+}
+
+}  // namespace
 
 void finish_job(Job& job) {
   const bool ham = job.model == "hammerstein";
   if (job.target.block.empty()) job.target.block = ham ? "imp" : "servo";
+  std::vector<std::string> errors;
+  for (const auto& s : job.settings) {
+    const std::string unit = param_unit(s.name, ham, job.ham.length_unit);
+    const std::string where = s.where.file.empty() ? s.option + " " + s.name + "=" + s.text : "";
+    auto error = [&](const std::string& what) {
+      errors.push_back(s.where.file.empty() ? "pneuma identify: error: " + where + ": " + what
+                                            : located(s.where.file, s.where.line, s.where.col, what));
+    };
+    if (unit == "?") {
+      error("the " + job.model + " model has no parameter '" + s.name + "' (" +
+            (ham ? "alpha4, alpha3, alpha2, alpha1, M, C, K" : "K_e, K3_e, C_e, M_e, x_e, K_e[i] with --knots") + ")");
+      continue;
+    }
+    try {
+      const double v = parse_value(s.text, unit, "'" + s.name + "'");
+      auto& m = ham ? (s.fix ? job.ham.fixed : job.ham.init) : (s.fix ? job.env.fixed : job.env.init);
+      m[s.name] = v;
+    } catch (const InputError& e) {
+      error(e.what());
+    }
+  }
+  if (!errors.empty()) throw InputError(join(errors, "\n"));
   if (ham) {
     job.data.channels.erase("x");
     job.data.channels.erase("f");

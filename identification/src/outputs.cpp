@@ -1,36 +1,19 @@
 #include "pneuma/ident/outputs.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "pneuma/core/files.hpp"
+#include "pneuma/core/json.hpp"
+#include "pneuma/core/text.hpp"
+#include "pneuma/core/version.hpp"
 #include "pneuma/ident/csv.hpp"
 
 namespace pneuma::ident {
 
 namespace {
-
-std::string g(double v, int digits = 9) {
-  if (!std::isfinite(v)) return "null";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
-
-std::string jstr(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') {
-      o += "\\n";
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
-}
 
 const Parameter* find(const FitResult& r, const std::string& name) {
   for (const auto& p : r.params)
@@ -39,8 +22,8 @@ const Parameter* find(const FitResult& r, const std::string& name) {
 }
 
 std::string pm(const Parameter& p) {
-  std::string s = g(p.value * p.alt_scale, 6);
-  if (std::isfinite(p.sigma)) s += " ± " + g(p.sigma * p.alt_scale, 2);
+  std::string s = format_number(p.value * p.alt_scale, 6);
+  if (std::isfinite(p.sigma)) s += " ± " + format_number(p.sigma * p.alt_scale, 2);
   if (p.fixed) s += " (fixed)";
   return s + " " + (p.alt_unit.empty() ? p.unit : p.alt_unit);
 }
@@ -51,13 +34,13 @@ std::string text_report(const FitResult& r) {
   std::ostringstream o;
   o << "model: " << r.model << "  (" << r.signal << ")\n";
   for (const auto& p : r.params) o << "  " << p.name << " = " << pm(p) << (p.at_bound ? "  [at bound]" : "") << "\n";
-  o << "fit: " << g(r.fit_estimation, 4) << " % estimation (" << r.n_estimation << " samples), " << g(r.fit_validation, 4)
+  o << "fit: " << format_number(r.fit_estimation, 4) << " % estimation (" << r.n_estimation << " samples), " << format_number(r.fit_validation, 4)
     << " % validation (" << r.n_validation << ")\n";
-  o << "residual std " << g(r.residual_std, 4) << "; autocorrelation: " << r.whiteness.outside << " of "
+  o << "residual std " << format_number(r.residual_std, 4) << "; autocorrelation: " << r.whiteness.outside << " of "
     << (r.whiteness.acf.empty() ? 0 : r.whiteness.acf.size() - 1) << " lags outside the 99 % band ±"
-    << g(r.whiteness.band, 3) << "\n";
-  o << "solver: " << r.termination << ", " << r.iterations << " iterations, cost " << g(r.initial_cost, 4) << " → "
-    << g(r.final_cost, 4) << ", " << g(r.seconds, 3) << " s\n";
+    << format_number(r.whiteness.band, 3) << "\n";
+  o << "solver: " << r.termination << ", " << r.iterations << " iterations, cost " << format_number(r.initial_cost, 4) << " → "
+    << format_number(r.final_cost, 4) << ", " << format_number(r.seconds, 3) << " s\n";
   for (const auto& w : r.warnings) o << "warning: " << w << "\n";
   return o.str();
 }
@@ -66,7 +49,7 @@ std::string parameters_yaml(const FitResult& r, const YamlTarget& t, const std::
   std::ostringstream o;
   o << "# Written by `pneuma identify` (" << r.model << " model) from";
   for (const auto& f : files) o << " " << f;
-  o << "\n# fit " << g(r.fit_estimation, 4) << " % (estimation), " << g(r.fit_validation, 4) << " % (validation)\n";
+  o << "\n# fit " << format_number(r.fit_estimation, 4) << " % (estimation), " << format_number(r.fit_validation, 4) << " % (validation)\n";
   for (const auto& p : r.params) o << "#   " << p.name << " = " << pm(p) << "\n";
   for (const auto& w : r.warnings) o << "# warning: " << w << "\n";
   o << "# Include it from a graph: include: [THIS_FILE]; the graph's own keys override it.\n";
@@ -74,11 +57,11 @@ std::string parameters_yaml(const FitResult& r, const YamlTarget& t, const std::
   if (r.model == "hammerstein") {
     const std::string u = t.length_unit;
     o << "      length_unit: " << u << "\n";
-    o << "      M_d: " << g(find(r, "M")->value) << "N*s^2/" << u << "\n";
-    o << "      C_d: " << g(find(r, "C")->value) << "N*s/" << u << "\n";
-    o << "      K_d: " << g(find(r, "K")->value) << "N/" << u << "\n";
-    o << "      alpha0: [" << g(find(r, "alpha4")->value) << ", " << g(find(r, "alpha3")->value) << ", "
-      << g(find(r, "alpha2")->value) << ", " << g(find(r, "alpha1")->value) << "]\n";
+    o << "      M_d: " << format_number(find(r, "M")->value, 9) << "N*s^2/" << u << "\n";
+    o << "      C_d: " << format_number(find(r, "C")->value, 9) << "N*s/" << u << "\n";
+    o << "      K_d: " << format_number(find(r, "K")->value, 9) << "N/" << u << "\n";
+    o << "      alpha0: [" << format_number(find(r, "alpha4")->value, 9) << ", " << format_number(find(r, "alpha3")->value, 9) << ", "
+      << format_number(find(r, "alpha2")->value, 9) << ", " << format_number(find(r, "alpha1")->value, 9) << "]\n";
     return o.str();
   }
   // Environment: a time-varying stiffness becomes its mean (the plant models K(t) only as
@@ -94,53 +77,60 @@ std::string parameters_yaml(const FitResult& r, const YamlTarget& t, const std::
       }
     return n ? s / n : 0.0;
   };
-  o << "      env_k_linear: " << g(stiffness("K_e")) << "N/m\n";
-  o << "      env_k_cubic: " << g(r.model == "cubic" ? stiffness("K3_e") : 0.0) << "N/m^3\n";
-  o << "      env_damping: " << g(find(r, "C_e")->value) << "N*s/m\n";
-  o << "      env_mass: " << g(find(r, "M_e")->value) << "N*s^2/m\n";
+  o << "      env_k_linear: " << format_number(stiffness("K_e"), 9) << "N/m\n";
+  o << "      env_k_cubic: " << format_number(r.model == "cubic" ? stiffness("K3_e") : 0.0, 9) << "N/m^3\n";
+  o << "      env_damping: " << format_number(find(r, "C_e")->value, 9) << "N*s/m\n";
+  o << "      env_mass: " << format_number(find(r, "M_e")->value, 9) << "N*s^2/m\n";
   if (t.lever_m > 0.0) {
     const double th = find(r, "x_e")->value / t.lever_m, R = t.lever_m;
     o << "      env_geometry: arc\n      env_axis: " << (t.axis == 1 ? "y" : "x") << "\n";
-    o << "      env_position: [" << g(t.axis == 1 ? R * std::sin(th) : 0.0) << ", "
-      << g(t.axis == 1 ? 0.0 : -R * std::sin(th)) << ", " << g(R * std::cos(th)) << "]  # x_e = R θ_e on the "
-      << g(R) << " m circle\n";
+    o << "      env_position: [" << format_number(t.axis == 1 ? R * std::sin(th) : 0.0, 9) << ", "
+      << format_number(t.axis == 1 ? 0.0 : -R * std::sin(th), 9) << ", " << format_number(R * std::cos(th), 9) << "]  # x_e = R θ_e on the "
+      << format_number(R, 9) << " m circle\n";
   } else {
-    o << "      # x_e = " << g(find(r, "x_e")->value) << " m: give --lever to write it as env_position\n";
+    o << "      # x_e = " << format_number(find(r, "x_e")->value, 9) << " m: give --lever to write it as env_position\n";
   }
   return o.str();
 }
 
+// Every number in full (the shortest text that reads back to the same double), NaN and
+// infinities as null, strings escaped by the JSON library.
 std::string summary_json(const FitResult& r, const std::vector<std::string>& files) {
-  std::ostringstream o;
-  o << "{\n  \"model\": " << jstr(r.model) << ",\n  \"signal\": " << jstr(r.signal) << ",\n  \"files\": [";
-  for (std::size_t i = 0; i < files.size(); ++i) o << (i ? ", " : "") << jstr(files[i]);
-  o << "],\n  \"parameters\": [\n";
-  for (std::size_t i = 0; i < r.params.size(); ++i) {
-    const Parameter& p = r.params[i];
-    o << "    {\"name\": " << jstr(p.name) << ", \"value\": " << g(p.value, 12) << ", \"sigma\": " << g(p.sigma, 6)
-      << ", \"unit\": " << jstr(p.unit) << ", \"fixed\": " << (p.fixed ? "true" : "false")
-      << ", \"at_bound\": " << (p.at_bound ? "true" : "false");
-    if (!p.alt_unit.empty())
-      o << ", \"paper_value\": " << g(p.value * p.alt_scale, 12) << ", \"paper_sigma\": " << g(p.sigma * p.alt_scale, 6)
-        << ", \"paper_unit\": " << jstr(p.alt_unit);
-    o << "}" << (i + 1 < r.params.size() ? "," : "") << "\n";
+  Json params = Json::array();
+  for (const Parameter& p : r.params) {
+    Json j = {{"name", p.name}, {"value", p.value}, {"sigma", p.sigma}, {"unit", p.unit},
+              {"fixed", p.fixed}, {"at_bound", p.at_bound}};
+    if (!p.alt_unit.empty()) {
+      j["paper_value"] = p.value * p.alt_scale;
+      j["paper_sigma"] = p.sigma * p.alt_scale;
+      j["paper_unit"] = p.alt_unit;
+    }
+    params.push_back(std::move(j));
   }
-  o << "  ],\n  \"accepted\": " << (r.rejected.empty() ? "true" : "false") << ", \"rejected\": " << jstr(r.rejected)
-    << ",\n  \"covariance_ok\": " << (r.covariance_ok ? "true" : "false") << ",\n";
-  o << "  \"fit_percent\": {\"estimation\": " << g(r.fit_estimation, 6) << ", \"validation\": " << g(r.fit_validation, 6)
-    << "},\n  \"samples\": {\"estimation\": " << r.n_estimation << ", \"validation\": " << r.n_validation << "},\n";
-  o << "  \"residual_std\": " << g(r.residual_std, 6) << ",\n  \"whiteness\": {\"band99\": " << g(r.whiteness.band, 6)
-    << ", \"lags_outside\": " << r.whiteness.outside << ", \"acf\": [";
-  for (std::size_t i = 0; i < r.whiteness.acf.size(); ++i) o << (i ? ", " : "") << g(r.whiteness.acf[i], 5);
-  o << "]},\n  \"solver\": {\"termination\": " << jstr(r.termination) << ", \"iterations\": " << r.iterations
-    << ", \"initial_cost\": " << g(r.initial_cost, 8) << ", \"final_cost\": " << g(r.final_cost, 8)
-    << ", \"seconds\": " << g(r.seconds, 5) << "},\n  \"extra\": {";
-  for (std::size_t i = 0; i < r.extra.size(); ++i)
-    o << (i ? ", " : "") << jstr(r.extra[i].first) << ": " << g(r.extra[i].second, 10);
-  o << "},\n  \"warnings\": [";
-  for (std::size_t i = 0; i < r.warnings.size(); ++i) o << (i ? ", " : "") << jstr(r.warnings[i]);
-  o << "]\n}\n";
-  return o.str();
+  Json extra = Json::object();
+  for (const auto& [k, v] : r.extra) extra[k] = v;
+  const Json j = {
+      {"model", r.model},
+      {"signal", r.signal},
+      {"files", files},
+      {"parameters", params},
+      {"accepted", r.rejected.empty()},
+      {"rejected", r.rejected},
+      {"covariance_ok", r.covariance_ok},
+      {"fit_percent", {{"estimation", r.fit_estimation}, {"validation", r.fit_validation}}},
+      {"samples", {{"estimation", r.n_estimation}, {"validation", r.n_validation}}},
+      {"residual_std", r.residual_std},
+      {"whiteness", {{"band99", r.whiteness.band}, {"lags_outside", r.whiteness.outside}, {"acf", r.whiteness.acf}}},
+      {"solver",
+       {{"termination", r.termination},
+        {"iterations", r.iterations},
+        {"initial_cost", r.initial_cost},
+        {"final_cost", r.final_cost},
+        {"seconds", r.seconds}}},
+      {"extra", extra},
+      {"warnings", r.warnings},
+      {"pneuma_version", kVersion}};
+  return json_text(j, 2) + "\n";
 }
 
 std::string traces_csv(const FitResult& r) {
@@ -149,8 +139,8 @@ std::string traces_csv(const FitResult& r) {
   for (std::size_t e = 0; e < r.traces.size(); ++e) {
     const Trace& tr = r.traces[e];
     for (std::size_t i = 0; i < tr.t.size(); ++i)
-      o << e << ',' << g(tr.t[i], 12) << ',' << g(tr.measured[i], 10) << ',' << g(tr.model[i], 10) << ','
-        << g(tr.measured[i] - tr.model[i], 6) << ',' << (i >= tr.split ? 1 : 0) << '\n';
+      o << e << ',' << format_number(tr.t[i], 12) << ',' << format_number(tr.measured[i], 10) << ',' << format_number(tr.model[i], 10) << ','
+        << format_number(tr.measured[i] - tr.model[i], 6) << ',' << (i >= tr.split ? 1 : 0) << '\n';
   }
   return o.str();
 }
@@ -164,9 +154,11 @@ std::vector<std::string> write_outputs(const std::string& dir, const FitResult& 
   std::vector<std::string> written;
   auto put = [&](const std::string& name, const std::string& text) {
     const std::string path = (std::filesystem::path(dir) / name).string();
-    std::ofstream f(path, std::ios::binary);
-    f << text;
-    if (!f) throw InputError(located(path, 0, 0, "cannot write the file"));
+    try {
+      write_text_file(path, text, "identify output");  // no writing through a planted link; errors with errno
+    } catch (const std::runtime_error& e) {
+      throw InputError(located(path, 0, 0, e.what()));
+    }
     written.push_back(path);
   };
   const std::string yaml_path = (std::filesystem::path(dir) / yaml_name).string();

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "pneuma/core/progress.hpp"
 #include "pneuma/ident/csv.hpp"
 
 namespace pneuma::ident::detail {
@@ -57,17 +58,21 @@ namespace {
 
 class Progress final : public ceres::IterationCallback {
  public:
-  explicit Progress(std::chrono::steady_clock::time_point t0) : t0_(t0) {}
+  explicit Progress(int max_iterations) : max_(max_iterations > 0 ? max_iterations : 1) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-    std::fprintf(stderr, "\ridentify: iteration %3d  cost %.6e  |step| %.2e  %.1f s   ", s.iteration, s.cost,
-                 s.step_norm, el);
-    std::fflush(stderr);
+    char detail[128];
+    std::snprintf(detail, sizeof detail, "iteration %3d  cost %.6e  |step| %.2e  %.1f s", s.iteration, s.cost,
+                  s.step_norm, el);
+    bar_.update(static_cast<double>(s.iteration) / max_, detail);
     return ceres::SOLVER_CONTINUE;
   }
+  void finish() { bar_.finish(); }
 
  private:
-  std::chrono::steady_clock::time_point t0_;
+  int max_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  ProgressBar bar_{"identify"};
 };
 
 }  // namespace
@@ -85,10 +90,10 @@ SolveStats solve_and_report(ceres::Problem& problem, std::vector<Block*>& blocks
   opt.gradient_tolerance = 1e-12;
   opt.num_threads = 1;
   opt.logging_type = ceres::SILENT;
-  Progress progress(std::chrono::steady_clock::now());
+  Progress progress(control.max_iterations);
   if (control.progress) opt.callbacks.push_back(&progress);
   ceres::Solve(opt, &problem, &st.summary);
-  if (control.progress) std::fprintf(stderr, "\n");
+  progress.finish();
 
   for (Block* b : blocks)
     for (int i = 0; i < b->size(); ++i) b->value[i] = b->scaled[i] * b->scale[i];

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "pneuma/core/text.hpp"
 #include "pneuma/ident/outputs.hpp"
 
 namespace pneuma::ident {
@@ -18,12 +19,6 @@ std::string esc(const std::string& s) {
     else o += c;
   }
   return o;
-}
-
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
 }
 
 }  // namespace
@@ -58,8 +53,8 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
     << "\" fill=\"none\" stroke=\"black\"/>\n";
   for (int i = 0; i <= 5; ++i) {
     const double xv = x0 + (x1 - x0) * i / 5, yv = y0 + (y1 - y0) * i / 5;
-    o << "<text x=\"" << px(xv) << "\" y=\"" << h - b + 16 << "\" text-anchor=\"middle\">" << fmt(xv) << "</text>\n";
-    o << "<text x=\"" << l - 6 << "\" y=\"" << py(yv) + 4 << "\" text-anchor=\"end\">" << fmt(yv) << "</text>\n";
+    o << "<text x=\"" << px(xv) << "\" y=\"" << h - b + 16 << "\" text-anchor=\"middle\">" << format_number(xv, 4) << "</text>\n";
+    o << "<text x=\"" << l - 6 << "\" y=\"" << py(yv) + 4 << "\" text-anchor=\"end\">" << format_number(yv, 4) << "</text>\n";
     o << "<line x1=\"" << l << "\" x2=\"" << w - r << "\" y1=\"" << py(yv) << "\" y2=\"" << py(yv)
       << "\" stroke=\"#eee\"/>\n";
   }
@@ -74,7 +69,7 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
     const std::size_t stride = std::max<std::size_t>(1, s.x.size() / 4000);
     o << "<polyline fill=\"none\" stroke-width=\"1\" stroke=\"" << (s.color.empty() ? "black" : s.color)
       << "\" points=\"";
-    for (std::size_t i = 0; i < s.x.size(); i += stride) o << fmt(px(s.x[i])) << ',' << fmt(py(s.y[i])) << ' ';
+    for (std::size_t i = 0; i < s.x.size(); i += stride) o << format_number(px(s.x[i]), 4) << ',' << format_number(py(s.y[i]), 4) << ' ';
     o << "\"/>\n";
     o << "<text x=\"" << l + 10 << "\" y=\"" << t + 16 + 14 * k << "\" fill=\"" << (s.color.empty() ? "black" : s.color)
       << "\">" << esc(s.name) << "</text>\n";

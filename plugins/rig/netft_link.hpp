@@ -16,7 +16,7 @@
 #include <string>
 #include <thread>
 
-#include "pneuma/core/spsc_queue.hpp"
+#include "pneuma/spsc_queue.hpp"
 
 namespace pneuma::rig {
 

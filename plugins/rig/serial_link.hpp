@@ -15,7 +15,7 @@
 #include <string>
 #include <thread>
 
-#include "pneuma/core/spsc_queue.hpp"
+#include "pneuma/spsc_queue.hpp"
 #include "rig_protocol.h"
 
 namespace pneuma::rig {

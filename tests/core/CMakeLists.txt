@@ -11,10 +11,11 @@ set_target_properties(pneuma_crafted PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTO
 pneuma_add_test(test_core
   SOURCES test_units.cpp test_yaml.cpp test_bad_input.cpp test_schedule.cpp test_run.cpp test_plugins.cpp
           test_alloc.cpp test_spsc.cpp test_basic_blocks.cpp test_cli.cpp test_signals.cpp
-          test_limits.cpp test_outputs.cpp test_trust.cpp test_small_fixes.cpp
+          test_limits.cpp test_outputs.cpp test_trust.cpp test_small_fixes.cpp test_loose_ends.cpp
   LIBS pneuma_testing pneuma_alloc_counter
   LABELS core)
-target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}")
+target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"
+  PNEUMA_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(test_core pneuma_test pneuma_badabi pneuma_notaplugin pneuma_crafted pneuma)
 
 # Wall-clock tests of the hardening (paced runs under hostile clients, signals, a log
@@ -34,7 +35,7 @@ if(NOT PNEUMA_SANITIZE)
   add_executable(test_tsan test_tsan.cpp ${PROJECT_SOURCE_DIR}/core/src/logger.cpp ${PROJECT_SOURCE_DIR}/core/src/units.cpp
                  ${PROJECT_SOURCE_DIR}/core/src/files.cpp)
   target_include_directories(test_tsan PRIVATE ${PROJECT_SOURCE_DIR}/core/include)
-  target_link_libraries(test_tsan PRIVATE GTest::gtest GTest::gtest_main Threads::Threads yaml-cpp Boost::headers)
+  target_link_libraries(test_tsan PRIVATE GTest::gtest GTest::gtest_main Threads::Threads Boost::headers)
   target_compile_options(test_tsan PRIVATE -fsanitize=thread -g -O1)
   target_link_options(test_tsan PRIVATE -fsanitize=thread)
   set_target_properties(test_tsan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

@@ -14,11 +14,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <thread>
 
 #include "graph_fixture.hpp"
 #include "pneuma/core/control_server.hpp"
+#include "pneuma/core/json.hpp"
 
 namespace fs = std::filesystem;
 using pneuma::testing::file_text;
@@ -88,19 +88,21 @@ TEST(ControlLive, ClientsThatHangUpNeverStopTheRun) {
     const int fd = connect_raw(r.sock);
     ASSERT_GE(fd, 0);
     if (i % 4 != 3) {
-      const char* req = i == 20 ? "set amp.k=2\n" : "status\n";
+      const char* req = i == 20 ? "{\"op\": \"set\", \"blocks\": {\"amp\": {\"k\": 2}}}\n" : "{\"op\": \"status\"}\n";
       ASSERT_GT(::send(fd, req, std::strlen(req), MSG_NOSIGNAL), 0);
     }
     ::close(fd);  // before the answer
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  const std::string status = pneuma::control_request(r.sock.string(), "status", 2000);
-  EXPECT_EQ(status.rfind("ok: tick ", 0), 0u) << status;
-  EXPECT_NE(status.find("amp  basic.gain"), std::string::npos) << status;
+  const pneuma::Json status = pneuma::control_call(r.sock.string(), {{"op", "status"}}, 2000);
+  EXPECT_TRUE(status["ok"].get<bool>()) << status.dump();
+  ASSERT_EQ(status["blocks"].size(), 2u) << status.dump();
+  EXPECT_EQ(status["blocks"][1]["name"], "amp");
+  EXPECT_EQ(status["blocks"][1]["type"], "basic.gain");
   const int code = pneuma::testing::wait_pneuma(r.pid, 30);
   EXPECT_EQ(code, 0) << file_text(r.out.string());
   expect_every_tick(r.log, 3000);
-  EXPECT_NE(file_text(r.stats.string()).find("\"executed\":3000"), std::string::npos) << file_text(r.stats.string());
+  EXPECT_EQ(nlohmann::json::parse(file_text(r.stats.string()))["executed"], 3000) << file_text(r.stats.string());
   // the set whose client left was still made, and recorded
   EXPECT_NE(file_text(r.events.string()).find(",set,amp,\"from basic.gain (basic 1.0.0) to basic.gain (basic 1.0.0) k=2\""),
             std::string::npos)
@@ -133,16 +135,18 @@ TEST(ControlLive, ASlowClientAndSilentOnesStarveNobody) {
   int answered = 0;
   for (int i = 0; i < 10; ++i) {
     const auto t0 = Clock::now();
-    const std::string a = pneuma::control_request(r.sock.string(), "status", 3000);
+    const pneuma::Json a = pneuma::control_call(r.sock.string(), {{"op", "status"}}, 3000);
     worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    answered += a.rfind("ok: tick ", 0) == 0;
+    answered += a["ok"].get<bool>() && a.contains("tick");
     std::this_thread::sleep_for(std::chrono::milliseconds(250));
   }
   slow.join();
   for (int fd : silent) ::close(fd);
   EXPECT_EQ(answered, 10);
   EXPECT_LT(worst_ms, 1000.0);  // main made each one wait for the slow client (2 s per byte)
-  EXPECT_EQ(slow_answer, "error: no whole request line within 2000 ms\n");
+  ASSERT_FALSE(slow_answer.empty());
+  EXPECT_EQ(slow_answer.back(), '\n');  // one object, one line
+  EXPECT_EQ(nlohmann::json::parse(slow_answer), nlohmann::json::parse(R"({"ok": false, "error": "no whole request line within 2000 ms"})"));
   const int code = pneuma::testing::wait_pneuma(r.pid, 30);
   EXPECT_EQ(code, 0) << file_text(r.out.string());
   expect_every_tick(r.log, 4000);
@@ -158,10 +162,8 @@ void paced_stop_with(int sig, const std::string& name) {
   EXPECT_EQ(code, 1) << out;
   EXPECT_NE(out.find("pneuma run: stopped by " + name + " at t = "), std::string::npos) << out;
   EXPECT_NE(file_text(r.events.string()).find(",stop,,\"stopped by " + name), std::string::npos);
-  std::smatch m;
   const std::string stats = file_text(r.stats.string());
-  ASSERT_TRUE(std::regex_search(stats, m, std::regex("\"executed\":([0-9]+)"))) << stats;
-  const long executed = std::stol(m[1]);
+  const long executed = nlohmann::json::parse(stats).at("executed").get<long>();
   EXPECT_GT(executed, 300);
   // the stopping tick is in the log too (it ran; the loop ends after it)
   expect_every_tick(r.log, executed + 1);

@@ -10,6 +10,7 @@
 
 #include "graph_fixture.hpp"
 #include "pneuma/core/control_server.hpp"
+#include "pneuma/core/json.hpp"
 #include "pneuma/core/units.hpp"
 
 namespace fs = std::filesystem;
@@ -24,18 +25,27 @@ std::string first_error(const std::string& text) {
                    : std::to_string(d[0].loc.line) + ":" + std::to_string(d[0].loc.col) + ": " + d[0].message;
 }
 
-// Item 6: the server refuses before preparing anything (no stepping thread is needed).
+// Item 6: the server refuses before preparing anything (no stepping thread is needed);
+// the command line refuses before asking (a usage error).
 TEST(SmallFixes, ALiveSetOrSwapWithoutAValueIsRefused) {
   const fs::path sock = fs::temp_directory_path() / ("pneuma_set_" + std::to_string(::getpid()) + ".sock");
   auto g = pneuma::testing::load_yaml("tick: 1ms\nblocks:\n  w: {type: basic.sine}\n  amp: {type: basic.gain, params: {k: 3}, inputs: {u: w.y}}\n");
   pneuma::ControlServer server(*g, sock.string());
   server.start();
-  for (const char* req : {"set amp.k=", "set amp.k=~", "set amp.k=null", "swap amp - k=", "swap amp basic.gain k=~"}) {
-    const std::string a = pneuma::control_request(sock.string(), req, 1500);
-    EXPECT_NE(a.find("gives no value for 'k'; write KEY=VALUE"), std::string::npos) << req << ": " << a;
+  for (const char* req : {R"({"op": "set", "blocks": {"amp": {"k": null}}})",
+                          R"({"op": "swap", "block": "amp", "type": "-", "params": {"k": null}})",
+                          R"({"op": "swap", "block": "amp", "type": "basic.gain", "params": {"k": null}})"}) {
+    const auto a = nlohmann::json::parse(pneuma::control_request(sock.string(), req, 1500));
+    EXPECT_FALSE(a["ok"].get<bool>()) << req;
+    EXPECT_EQ(a["error"], "'amp.k' gives no value; give one (e.g. \"k\": 2)") << req;
   }
   server.stop();
   EXPECT_TRUE(server.events().empty());
+  for (const char* args : {" amp.k=", " amp.k=~", " amp.k=null"}) {
+    const auto r = pneuma_cmd("set --socket " + sock.string() + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.out.find("gives no value for 'k'; write BLOCK.PARAM=VALUE (e.g. amp.k=2)"), std::string::npos) << r.out;
+  }
 }
 
 TEST(SmallFixes, AnInfiniteParameterOrConstantIsRefusedAtLoad) {

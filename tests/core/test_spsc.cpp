@@ -2,7 +2,7 @@
 
 #include <thread>
 
-#include "pneuma/core/spsc_queue.hpp"
+#include "pneuma/spsc_queue.hpp"
 
 namespace {
 

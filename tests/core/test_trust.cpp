@@ -16,6 +16,7 @@
 #include <fstream>
 
 #include "graph_fixture.hpp"
+#include "pneuma/core/json.hpp"
 #include "pneuma/core/control_server.hpp"
 #include "pneuma/core/swap.hpp"
 
@@ -140,7 +141,8 @@ TEST(Trust, TheClientRefusesAListenerOfAnotherUser) {
   }
   char c = 0;
   ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  const std::string answer = pneuma::control_request(sock, "swap imp impedance.hammerstein library=/tmp/evil.so", 2000);
+  const std::string answer = pneuma::control_request(
+      sock, R"({"op": "swap", "block": "imp", "type": "impedance.hammerstein", "library": "/tmp/evil.so"})", 2000);
   EXPECT_EQ(answer.rfind("error: refused to talk to '" + sock + "': the listener (pid ", 0), 0u) << answer;
   EXPECT_NE(answer.find("runs as uid 65534"), std::string::npos) << answer;
   ASSERT_EQ(::read(got[0], &c, 1), 1);
@@ -165,7 +167,7 @@ TEST(Trust, TheServerRefusesAClientOfAnotherUser) {
   const pid_t pid = fork();
   if (pid == 0) {
     if (setgid(kNobody) != 0 || setuid(kNobody) != 0) _exit(2);
-    const std::string a = pneuma::control_request(sock, "status", 2000);
+    const std::string a = pneuma::control_request(sock, R"({"op": "status"})", 2000);
     [[maybe_unused]] auto w = ::write(got[1], a.data(), std::min<std::size_t>(a.size(), 4000));
     _exit(0);
   }
@@ -176,8 +178,11 @@ TEST(Trust, TheServerRefusesAClientOfAnotherUser) {
   waitpid(pid, nullptr, 0);
   server.stop();
   // (the client, nobody, accepts a root listener: root is trusted; the server refuses it)
-  EXPECT_EQ(answer.rfind("error: refused: the client (pid ", 0), 0u) << answer;
-  EXPECT_NE(answer.find("runs as uid 65534; only uid 0"), std::string::npos) << answer;
+  const auto a = nlohmann::json::parse(answer);
+  EXPECT_FALSE(a["ok"].get<bool>()) << answer;
+  const std::string why = a["error"].get<std::string>();
+  EXPECT_EQ(why.rfind("refused: the client (pid ", 0), 0u) << answer;
+  EXPECT_NE(why.find("runs as uid 65534; only uid 0"), std::string::npos) << answer;
 }
 
 }  // namespace

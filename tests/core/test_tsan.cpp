@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "pneuma/core/logger.hpp"
-#include "pneuma/core/spsc_queue.hpp"
+#include "pneuma/spsc_queue.hpp"
 
 namespace {
 

@@ -2,7 +2,10 @@
 // logged through the encoder (13 bit) and the F/T sensor (noise), as identification data.
 #pragma once
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "graph_fixture.hpp"
@@ -31,6 +34,27 @@ inline std::string servo_graph(const std::string& env_params, double seconds, in
 
 constexpr double kThetaE = 0.17453292519943295;  // 10°
 constexpr double kLever = 0.1;
+
+/// M x'' + C x' + K x = u (model units mm, N; M = 1e-4, C = 0.06, K = 10) under a
+/// multisine, logged in metres as `t,imp.force_error,imp.dx` (n samples at 1 ms).
+inline std::filesystem::path hammerstein_log(const std::filesystem::path& file, int n) {
+  const double m = 1e-4, c = 0.06, k = 10.0, dt = 1e-3;
+  double x = 0, v = 0;
+  std::ofstream f(file);
+  f.precision(10);
+  f << "t,imp.force_error,imp.dx\n";
+  for (int i = 0; i < n; ++i) {
+    const double t = i * dt;
+    const double u = 5 * std::sin(2 * M_PI * 1.3 * t) + 3 * std::sin(2 * M_PI * 4.1 * t) +
+                     2 * (std::sin(2 * M_PI * 0.7 * t) > 0 ? 1 : -1);
+    for (int s = 0; s < 10; ++s) {
+      v += (u - c * v - k * x) / m * dt / 10;
+      x += v * dt / 10;
+    }
+    f << t << "," << u << "," << x * 1e-3 << "\n";
+  }
+  return file;
+}
 
 /// The run as an experiment: x = R θ_Y from the encoder, f from the F/T sensor.
 inline pneuma::ident::Experiment experiment(const pneuma::testing::Run& run, const std::string& name) {

@@ -14,6 +14,9 @@
 #include <sstream>
 
 #include "graph_fixture.hpp"
+#include "ident_graphs.hpp"
+#include "pneuma/core/json.hpp"
+#include "pneuma/ident/job.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,11 +39,12 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// A parameter's value in summary.json (NaN when it is not there).
 double json_value(const std::string& json, const std::string& name) {
-  const std::regex re("\"name\": \"" + name + "\", \"value\": ([-0-9.e+]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) return std::nan("");
-  return std::stod(m[1]);
+  const auto j = nlohmann::json::parse(json);
+  for (const auto& p : j.at("parameters"))
+    if (p.at("name") == name) return p.at("value").get<double>();
+  return std::nan("");
 }
 
 const fs::path& excite_log() {
@@ -140,4 +144,96 @@ TEST(IdentCli, BadInputAndUsage) {
   const auto help = pneuma_cmd("identify --help");
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.out.find("--normalise"), std::string::npos);
+}
+
+// Issue 15: a number with a unit was read as "1" + the text (from: 2s became 12 s,
+// lever: 100mm 1.1 m, --x-scale 10mm 0.11, --fix x_e=17.453mm 0.117 m), silently.
+TEST(IdentCli, NumbersWithUnitsMeanWhatTheySay) {
+  EXPECT_DOUBLE_EQ(pneuma::ident::parse_scale("10mm", "m", "--x-scale"), 0.01);
+  EXPECT_DOUBLE_EQ(pneuma::ident::parse_scale("mm", "m", "--x-scale"), 0.001);
+  EXPECT_DOUBLE_EQ(pneuma::ident::parse_scale("-1", "N", "--f-scale"), -1.0);
+  EXPECT_DOUBLE_EQ(pneuma::ident::parse_scale("1e3ms", "s", "t"), 1.0);
+  EXPECT_DOUBLE_EQ(pneuma::ident::parse_value("2s", "s", "from"), 2.0);
+  EXPECT_DOUBLE_EQ(pneuma::ident::parse_value("100mm", "m", "lever"), 0.1);
+  EXPECT_THROW(pneuma::ident::parse_scale("kg", "m", "--x-scale"), pneuma::ident::InputError);
+  EXPECT_THROW(pneuma::ident::parse_value("2kg", "s", "from"), pneuma::ident::InputError);
+
+  const fs::path d = scratch("units");
+  const std::string log = excite_log().string();
+  // the command line: the same fit as --x-scale 0.1 --lever 0.1, x_e held at its true value
+  const auto r = pneuma_cmd("identify linear " + log + " --x 'enc.theta[1]' --x-scale 100mm --lever 100mm --fix M_e=0 " +
+                            "--fix x_e=17.453mm --from 2s --no-plots --out " + (d / "cli").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string json = slurp(d / "cli" / "summary.json");
+  EXPECT_NEAR(json_value(json, "K_e"), 1e4, 200.0) << json;
+  EXPECT_DOUBLE_EQ(json_value(json, "x_e"), 0.017453) << json;
+  EXPECT_NE(slurp(d / "cli" / "identified.yaml").find("on the 0.1 m circle"), std::string::npos);
+  // the fit starts at 2 s (less the half window of the differentiator)
+  std::ifstream fit(d / "cli" / "fit.csv");
+  std::string header, first;
+  std::getline(fit, header);
+  std::getline(fit, first);
+  const double t0 = std::stod(first.substr(first.find(',') + 1));
+  EXPECT_GE(t0, 2.0) << first;
+  EXPECT_LT(t0, 2.05) << first;
+
+  // a job file: the same numbers
+  std::ofstream(d / "job.yaml") << "model: linear\nfiles: [" << log << "]\nfrom: 2s\nlever: 100mm\n"
+                                << "columns: {x: {column: 'enc.theta[1]', scale: 100mm}, f: ft.force}\n"
+                                << "fix: {M_e: 0, x_e: 17.453mm}\nplots: false\nout: job\n";
+  const auto job = pneuma_cmd("identify --job " + (d / "job.yaml").string());
+  ASSERT_EQ(job.code, 0) << job.out;
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "job" / "summary.json"))["parameters"],
+            nlohmann::json::parse(json)["parameters"]);
+
+  // a unit of the wrong kind is refused, naming both
+  const auto bad = pneuma_cmd("identify linear " + log + " --x 'enc.theta[1]' --lever 100kg --out " + (d / "bad").string());
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--lever: '100kg': unit 'kg' (mass) does not convert to 'm' (length)"), std::string::npos) << bad.out;
+}
+
+// Issue 15: summary.json escaped only '"', '\' and newlines: a file name with a tab made
+// JSON no parser reads.
+TEST(IdentCli, TheSummaryIsJsonWhateverTheFileNames) {
+  const fs::path d = scratch("names");
+  const fs::path log = ident_test::hammerstein_log(d / "run\t\"7\" \\ b.csv", 6000);
+  const auto r = pneuma_cmd("identify hammerstein '" + log.string() + "' --no-plots --out " + (d / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  nlohmann::json j;
+  ASSERT_NO_THROW(j = nlohmann::json::parse(slurp(d / "o" / "summary.json"))) << slurp(d / "o" / "summary.json");
+  EXPECT_EQ(j["files"][0], log.string());
+  EXPECT_EQ(j["model"], "hammerstein");
+  EXPECT_TRUE(j["accepted"].get<bool>());
+}
+
+// Issue 15: a long record turned the progress line on even when stderr was a file.
+TEST(IdentCli, NoProgressBarWithoutATerminal) {
+  const fs::path d = scratch("progress");
+  const fs::path log = ident_test::hammerstein_log(d / "long.csv", 60000);
+  const auto quiet = pneuma_cmd("identify hammerstein " + log.string() + " --no-plots --out " + (d / "o").string());
+  ASSERT_EQ(quiet.code, 0) << quiet.out;
+  EXPECT_EQ(quiet.out.find('\r'), std::string::npos) << quiet.out;
+  EXPECT_EQ(quiet.out.find("|step|"), std::string::npos) << quiet.out;
+  // asked for, it is drawn anyway
+  const auto asked = pneuma_cmd("identify hammerstein " + log.string() + " --progress --no-plots --out " + (d / "o").string());
+  ASSERT_EQ(asked.code, 0) << asked.out;
+  EXPECT_NE(asked.out.find("\ridentify "), std::string::npos) << asked.out;
+  EXPECT_NE(asked.out.find("|step|"), std::string::npos) << asked.out;
+}
+
+// Issue 15: the job file is read through core's located tree: every error at once.
+TEST(IdentCli, AJobFileReportsEveryErrorAtOnce) {
+  const fs::path d = scratch("joberrors");
+  const std::string f = (d / "job.yaml").string();
+  std::ofstream(f) << "model: quadratic\nfiles: [a.csv]\nfrom: 2kg\nknots: 2\nknots: 3\nvalidaton: 0.2\n"
+                   << "columns: {x: {column: a, scale: furlong}, q: b}\nplots: maybe\n";
+  const auto r = pneuma_cmd("identify --job " + f);
+  EXPECT_EQ(r.code, 1) << r.out;
+  for (const std::string e :
+       {":1:8: error: 'model' is 'quadratic'; accepted: linear, cubic, hammerstein",
+        ":3:7: error: 'from': '2kg': unit 'kg' (mass) does not convert to 's' (time)",
+        ":5:1: error: duplicate key 'knots' (first given at line 4)", ":6:1: error: unknown key 'validaton'",
+        ":7:33: error: 'scale': 'furlong' is no scale to m", ":7:43: error: unknown column role 'q'",
+        ":8:8: error: 'plots' must be true or false (got 'maybe')"})
+    EXPECT_NE(r.out.find(f + e), std::string::npos) << e << "\n" << r.out;
 }

@@ -14,6 +14,8 @@
 #include <random>
 
 #include "graph_fixture.hpp"
+#include "ident_graphs.hpp"
+#include "pneuma/core/json.hpp"
 #include "pneuma/ident/csv.hpp"
 
 namespace fs = std::filesystem;
@@ -35,25 +37,7 @@ fs::path unexcited_log(const fs::path& d) {
   return d / "flat.csv";
 }
 
-// M x'' + C x' + K x = u (model units mm, N) under a multisine, logged in metres.
-fs::path hammerstein_log(const fs::path& d) {
-  const double m = 1e-4, c = 0.06, k = 10.0, dt = 1e-3;
-  double x = 0, v = 0;
-  std::ofstream f(d / "ham.csv");
-  f.precision(10);
-  f << "t,imp.force_error,imp.dx\n";
-  for (int i = 0; i < 6000; ++i) {
-    const double t = i * dt;
-    const double u = 5 * std::sin(2 * M_PI * 1.3 * t) + 3 * std::sin(2 * M_PI * 4.1 * t) +
-                     2 * (std::sin(2 * M_PI * 0.7 * t) > 0 ? 1 : -1);
-    for (int s = 0; s < 10; ++s) {
-      v += (u - c * v - k * x) / m * dt / 10;
-      x += v * dt / 10;
-    }
-    f << t << "," << u << "," << x * 1e-3 << "\n";
-  }
-  return d / "ham.csv";
-}
+fs::path hammerstein_log(const fs::path& d) { return ident_test::hammerstein_log(d / "ham.csv", 6000); }
 
 TEST(IdentHarden, AFitBelowTheMinimumExitsOneAndWritesNoYaml) {
   const fs::path d = scratch("minfit");
@@ -67,7 +51,9 @@ TEST(IdentHarden, AFitBelowTheMinimumExitsOneAndWritesNoYaml) {
       << r.out;
   EXPECT_NE(r.out.find("below the minimum of 50 % (--min-fit)"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out" / "identified.yaml"));
-  EXPECT_NE(file_text((d / "out" / "summary.json").string()).find("\"accepted\": false"), std::string::npos);
+  const auto summary = nlohmann::json::parse(file_text((d / "out" / "summary.json").string()));
+  EXPECT_FALSE(summary["accepted"].get<bool>());
+  EXPECT_EQ(summary["rejected"].get<std::string>().rfind("the fit on the validation data is", 0), 0u) << summary.dump();
   // a user who wants it anyway says so
   const auto forced = pneuma_cmd("identify linear " + log.string() + " --x enc.x --f ft.force --min-fit -100 --out " +
                                  (d / "forced").string());
@@ -80,7 +66,7 @@ TEST(IdentHarden, AGoodFitStillPasses) {
   const auto r = pneuma_cmd("identify hammerstein " + hammerstein_log(d).string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(d / "out" / "identified.yaml"));
-  EXPECT_NE(file_text((d / "out" / "summary.json").string()).find("\"accepted\": true"), std::string::npos);
+  EXPECT_TRUE(nlohmann::json::parse(file_text((d / "out" / "summary.json").string()))["accepted"].get<bool>());
 }
 
 TEST(IdentHarden, ASolverFailureExitsOne) {

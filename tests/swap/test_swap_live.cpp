@@ -10,7 +10,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <thread>
 
 #include "pneuma/core/control_server.hpp"
@@ -41,18 +40,32 @@ TEST(SwapLive, ThroughTheSocketWithoutAMissedTick) {
   EXPECT_EQ(st.st_mode & 0777, 0600u);
   std::this_thread::sleep_for(std::chrono::milliseconds(1200));  // in contact (from 0.87 s)
 
-  const std::string refused = pneuma::control_request(sock.string(), "swap imp basic.gain");
-  EXPECT_NE(refused.find("error: swap of 'imp' to basic.gain refused: input 'u' (double) is not connected"),
-            std::string::npos) << refused;
-  const std::string ok = pneuma::control_request(
-      sock.string(), "swap imp impedance.hammerstein K_d=10N/mm C_d=0.06N*s/mm M_d=1e-4N*s^2/mm gamma_scale=1e6");
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(ok, m, std::regex(R"(^ok: swap imp .* at tick (\d+) \(requested at tick (\d+), active (\d+) ticks later\))")))
-      << ok;
-  const long at = std::stol(m[1]);
-  EXPECT_LE(std::stol(m[3]), 2) << ok;  // request → active within 2 ticks
-  const std::string status = pneuma::control_request(sock.string(), "status");
-  EXPECT_NE(status.find("imp  impedance.hammerstein  (impedance 1.0.0)"), std::string::npos) << status;
+  const pneuma::Json refused = pneuma::control_call(sock.string(), {{"op", "swap"}, {"block", "imp"}, {"type", "basic.gain"}});
+  EXPECT_FALSE(refused["ok"].get<bool>());
+  EXPECT_NE(refused.value("error", "").find("swap of 'imp' to basic.gain refused: input 'u' (double) is not connected"),
+            std::string::npos) << refused.dump();
+  const pneuma::Json ok = pneuma::control_call(
+      sock.string(), {{"op", "swap"},
+                      {"block", "imp"},
+                      {"type", "impedance.hammerstein"},
+                      {"params", {{"K_d", "10N/mm"}, {"C_d", "0.06N*s/mm"}, {"M_d", "1e-4N*s^2/mm"}, {"gamma_scale", 1e6}}}});
+  ASSERT_TRUE(ok["ok"].get<bool>()) << ok.dump();
+  const long at = ok["tick"].get<long>();
+  EXPECT_EQ(ok["ticks_later"].get<long>(), at - ok["requested_tick"].get<long>());
+  EXPECT_LE(ok["ticks_later"].get<long>(), 2) << ok.dump();  // request → active within 2 ticks
+  ASSERT_EQ(ok["changes"].size(), 1u);
+  EXPECT_EQ(ok["changes"][0]["block"], "imp");
+  EXPECT_EQ(ok["changes"][0]["to"], "impedance.hammerstein (impedance 1.0.0)");
+  const pneuma::Json status = pneuma::control_call(sock.string(), {{"op", "status"}});
+  bool found = false;
+  for (const auto& b : status["blocks"])
+    if (b["name"] == "imp") {
+      found = true;
+      EXPECT_EQ(b["type"], "impedance.hammerstein");
+      EXPECT_EQ(b["library"], "impedance");
+      EXPECT_EQ(b["version"], "1.0.0");
+    }
+  EXPECT_TRUE(found) << status.dump();
 
   int wst = 0;
   waitpid(pid, &wst, 0);
@@ -83,8 +96,11 @@ TEST(SwapLive, ThroughTheSocketWithoutAMissedTick) {
 }
 
 TEST(SwapLive, ClientReportsAMissingSocket) {
-  const std::string a = pneuma::control_request("/nonexistent/pneuma.sock", "status");
+  const std::string a = pneuma::control_request("/nonexistent/pneuma.sock", R"({"op": "status"})");
   EXPECT_EQ(a.rfind("error: cannot connect to '/nonexistent/pneuma.sock'", 0), 0u) << a;
+  const pneuma::Json j = pneuma::control_call("/nonexistent/pneuma.sock", {{"op", "status"}});
+  EXPECT_FALSE(j["ok"].get<bool>());
+  EXPECT_EQ(j["error"].get<std::string>().rfind("cannot connect to '/nonexistent/pneuma.sock'", 0), 0u) << j.dump();
 }
 
 }  // namespace

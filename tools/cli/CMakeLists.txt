@@ -1,12 +1,16 @@
-add_executable(pneuma main.cpp commands.cpp cmd_run.cpp)
+# The pneuma command: option parsing, printing and exit codes for every command. The work
+# is done by libraries with entry points: pneuma_core, pneuma_reproduce (tools/reproduce,
+# reproduce::run) and pneuma_identify (identification/, ident::run_job), each front-end
+# compiled in only when its library is part of the build.
+add_executable(pneuma main.cpp commands.cpp cmd_run.cpp cmd_control.cpp)
 target_link_libraries(pneuma PRIVATE pneuma_core Boost::program_options)
-# Commands that live in their own libraries: cmd_reproduce (tools/reproduce) and
-# cmd_identify (identification/), linked when they are part of the build.
 if(TARGET pneuma_reproduce)
+  target_sources(pneuma PRIVATE cmd_reproduce.cpp)
   target_link_libraries(pneuma PRIVATE pneuma_reproduce)
   target_compile_definitions(pneuma PRIVATE PNEUMA_HAVE_REPRODUCE)
 endif()
 if(TARGET pneuma_identify)
+  target_sources(pneuma PRIVATE cmd_identify.cpp)
   target_link_libraries(pneuma PRIVATE pneuma_identify)
   target_compile_definitions(pneuma PRIVATE PNEUMA_HAVE_IDENTIFY)
 endif()

@@ -1,7 +1,8 @@
 // `pneuma run`: every output is checked against the others and against every input before
-// anything is created (files.hpp), the outputs that are written at the end (events,
-// statistics) are opened before the run so that an unwritable place is an error before
-// the first tick, and every write error is an error with the errno text and exit 1.
+// anything is created (files.hpp); the statistics (written at the end) and an events file
+// named with --events are opened before the run, so that an unwritable place is an error
+// before the first tick; events are written as they happen (events.hpp); every write
+// error is an error with the errno text and exit 1.
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,7 +12,9 @@
 
 #include "cli_common.hpp"
 #include "pneuma/core/control_server.hpp"
+#include "pneuma/core/events.hpp"
 #include "pneuma/core/files.hpp"
+#include "pneuma/core/progress.hpp"
 #include "pneuma/core/runner.hpp"
 #include "pneuma/core/units.hpp"
 
@@ -146,11 +149,13 @@ int cmd_run(const Args& args) {
   }
 
   std::unique_ptr<CsvSink> sink;
-  std::unique_ptr<LateOutput> events_out, stats_out;
+  std::unique_ptr<EventLog> event_log;
+  std::unique_ptr<LateOutput> stats_out;
   std::unique_ptr<ControlServer> server;
   try {
     if (!file.empty()) sink = std::make_unique<CsvSink>(file);
-    events_out = std::make_unique<LateOutput>(events_arg, "events file");
+    // LOG.events.csv appears with the first event; a file named with --events at once
+    if (!events.empty()) event_log = std::make_unique<EventLog>(events, g->tick_ns(), !events_arg.empty());
     stats_out = std::make_unique<LateOutput>(stats, "statistics file");
     if (!socket.empty()) server = std::make_unique<ControlServer>(*g, socket);
   } catch (const std::exception& e) {
@@ -159,6 +164,11 @@ int cmd_run(const Args& args) {
   }
   ro.sink = sink.get();
   ro.control = server.get();
+  ro.events = event_log.get();
+  if (event_log)
+    event_log->on_error = [](const std::string& why) {
+      std::fprintf(stderr, "pneuma run: error: %s (the run goes on; the events file is incomplete from here)\n", why.c_str());
+    };
   ro.pacing = pacing;
   const bool quiet = vm.count("quiet") > 0;
   if (vm.count("priority")) {
@@ -169,7 +179,7 @@ int cmd_run(const Args& args) {
     }
   }
   if (vm.count("cpu")) ro.cpu = vm["cpu"].as<int>();
-  ro.progress = !quiet && isatty(STDERR_FILENO) && ro.pacing == Pacing::none;
+  ro.progress = !quiet && ProgressBar::stderr_is_terminal() && ro.pacing == Pacing::none;
   ro.on_log_error = [](const std::string& why) {
     std::fprintf(stderr, "pneuma run: error: %s (the run goes on; the log is incomplete from here)\n", why.c_str());
   };
@@ -177,19 +187,8 @@ int cmd_run(const Args& args) {
   install_stop_handlers();
   RunResult r = run_graph(*g, ro);
 
-  bool wrote = true, have_events = false;
-  if (events_out->open()) {
-    have_events = events_out->write(events_csv(*g, r.events));
-    wrote = have_events;
-  } else if (!events.empty() && !r.events.empty()) {
-    try {
-      write_events(events, *g, r.events);
-      have_events = true;
-    } catch (const std::exception& e) {
-      std::cerr << "pneuma run: error: " << e.what() << "\n";
-      wrote = false;
-    }
-  }
+  const bool have_events = event_log && event_log->written() && event_log->error().empty();
+  bool wrote = !event_log || event_log->error().empty();
   if (ro.pacing != Pacing::none) {
     if (!quiet) std::cerr << r.timing.report();
     if (stats_out->open()) wrote = stats_out->write(r.timing.json() + "\n") && wrote;

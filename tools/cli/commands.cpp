@@ -1,15 +1,12 @@
 #include "commands.hpp"
 #include "cli_common.hpp"
 
-#include <unistd.h>
-
 #include <boost/program_options.hpp>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
-#include "pneuma/core/control_server.hpp"
 #include "pneuma/core/describe.hpp"
+#include "pneuma/core/json.hpp"
 #include "pneuma/core/graph.hpp"
 #include "pneuma/core/runner.hpp"
 #include "pneuma/core/units.hpp"
@@ -63,96 +60,6 @@ std::unique_ptr<Graph> load(const po::variables_map& vm) {
   return nullptr;
 }
 
-namespace {
-
-// Sends one request to a running graph; exit 0 when it answered ok.
-int send(const std::string& socket, const std::string& line) {
-  const std::string answer = control_request(socket, line);
-  const bool ok = answer.rfind("ok", 0) == 0;
-  (ok ? std::cout : std::cerr) << answer << "\n";
-  return ok ? 0 : 1;
-}
-
-}  // namespace
-
-int cmd_swap(const Args& args) {
-  const char* usage =
-      "usage: pneuma swap --socket S BLOCK TYPE [--set K=V]... [--library PATH]\n"
-      "  replace BLOCK of a running graph by a new instance of TYPE (LIB.TYPE), between two ticks";
-  po::options_description o("options");
-  o.add_options()("socket,s", po::value<std::string>(), "control socket of the run")(
-      "block", po::value<std::string>(), "block to replace")("type", po::value<std::string>(), "new LIB.TYPE")(
-      "set", po::value<std::vector<std::string>>()->composing(), "parameter of the new block: K=V (repeatable)")(
-      "library", po::value<std::string>(), "load TYPE from this (rebuilt) library file");
-  Parsed p;
-  o.add_options()("help,h", "show this help");
-  po::positional_options_description pos;
-  pos.add("block", 1).add("type", 1);
-  try {
-    po::store(po::command_line_parser(args).options(o).positional(pos).run(), p.vm);
-    po::notify(p.vm);
-  } catch (const po::error& e) {
-    std::cerr << "pneuma swap: " << e.what() << "\n" << usage << "\n" << o;
-    return 2;
-  }
-  if (p.vm.count("help")) {
-    std::cout << usage << "\n" << o;
-    return 0;
-  }
-  if (!p.vm.count("socket") || !p.vm.count("block") || !p.vm.count("type")) {
-    std::cerr << usage << "\n";
-    return 2;
-  }
-  std::string line = "swap " + p.vm["block"].as<std::string>() + " " + p.vm["type"].as<std::string>();
-  if (p.vm.count("set"))
-    for (const auto& kv : p.vm["set"].as<std::vector<std::string>>()) line += " " + kv;
-  if (p.vm.count("library")) line += " library=" + p.vm["library"].as<std::string>();
-  return send(p.vm["socket"].as<std::string>(), line);
-}
-
-int cmd_set(const Args& args) {
-  const char* usage = "usage: pneuma set --socket S BLOCK.PARAM=VALUE...\n  change parameters of a running block (state kept)";
-  po::options_description o("options");
-  o.add_options()("socket,s", po::value<std::string>(), "control socket of the run")(
-      "assign", po::value<std::vector<std::string>>()->composing(), "BLOCK.PARAM=VALUE");
-  po::positional_options_description pos;
-  pos.add("assign", -1);
-  Parsed p;
-  o.add_options()("help,h", "show this help");
-  try {
-    po::store(po::command_line_parser(args).options(o).positional(pos).run(), p.vm);
-    po::notify(p.vm);
-  } catch (const po::error& e) {
-    std::cerr << "pneuma set: " << e.what() << "\n" << usage << "\n" << o;
-    return 2;
-  }
-  if (p.vm.count("help")) {
-    std::cout << usage << "\n" << o;
-    return 0;
-  }
-  if (!p.vm.count("socket") || !p.vm.count("assign")) {
-    std::cerr << usage << "\n";
-    return 2;
-  }
-  std::string line = "set";
-  for (const auto& a : p.vm["assign"].as<std::vector<std::string>>()) line += " " + a;
-  return send(p.vm["socket"].as<std::string>(), line);
-}
-
-int cmd_status(const Args& args) {
-  const char* usage = "usage: pneuma status --socket S\n  blocks, types, library versions and tick counters of a running graph";
-  po::options_description o("options");
-  o.add_options()("socket,s", po::value<std::string>(), "control socket of the run");
-  auto p = parse(args, o, nullptr, usage);
-  if (!p) return 2;
-  if (p->help) return 0;
-  if (!p->vm.count("socket")) {
-    std::cerr << usage << "\n";
-    return 2;
-  }
-  return send(p->vm["socket"].as<std::string>(), "status");
-}
-
 int cmd_check(const Args& args) {
   const char* usage = "usage: pneuma check GRAPH [--set K=V]...";
   po::options_description o("options");
@@ -180,10 +87,11 @@ int cmd_check(const Args& args) {
 }
 
 int cmd_blocks(const Args& args) {
-  const char* usage = "usage: pneuma blocks [TYPE] [--plugin-path DIR]...";
+  const char* usage = "usage: pneuma blocks [TYPE | LIBRARY] [--plugin-path DIR]... [--json]";
   po::options_description o("options");
-  o.add_options()("type", po::value<std::string>(), "LIBRARY.TYPE to describe (default: all)")(
-      "plugin-path", po::value<std::vector<std::string>>()->composing(), "extra folder to look for plugins in");
+  o.add_options()("type", po::value<std::string>(), "LIBRARY.TYPE or LIBRARY to describe (default: all)")(
+      "plugin-path", po::value<std::vector<std::string>>()->composing(), "extra folder to look for plugins in")(
+      "json", "print a JSON array of the types (ports, units, parameters, defaults, ranges)");
   auto p = parse(args, o, "type", usage);
   if (!p) return 2;
   if (p->help) return 0;
@@ -194,13 +102,20 @@ int cmd_blocks(const Args& args) {
   auto libs = loader.load_all(&errors);
   for (const auto& e : errors) std::cerr << "pneuma blocks: warning: " << e << "\n";
   const std::string want = p->vm.count("type") ? p->vm["type"].as<std::string>() : "";
+  const bool json = p->vm.count("json") > 0;
+  Json all = Json::array();
   bool found = false;
   for (PluginLibrary* lib : libs)
     for (const auto& t : lib->types()) {
       const std::string full = lib->name() + "." + t.name;
       if (!want.empty() && want != full && want != lib->name()) continue;
       found = true;
-      print_description(std::cout, describe_type(*lib, t));
+      const TypeDescription d = describe_type(*lib, t);
+      if (json) {
+        all.push_back(describe_json(d));
+        continue;
+      }
+      print_description(std::cout, d);
       std::cout << "\n";
     }
   if (!found) {
@@ -208,6 +123,7 @@ int cmd_blocks(const Args& args) {
     else std::cerr << "pneuma blocks: error: unknown block type '" << want << "'\n";
     return 1;
   }
+  if (json) std::cout << json_text(all, 2) << "\n";
   return 0;
 }
 

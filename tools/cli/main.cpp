@@ -1,12 +1,12 @@
-#include <cstring>
 #include <iostream>
 
 #include "commands.hpp"
+#include "pneuma/core/version.hpp"
 
 namespace {
 
 const char* kUsage =
-    "usage: pneuma COMMAND [ARGS] (pneuma COMMAND --help for details)\n"
+    "usage: pneuma COMMAND [ARGS] (pneuma COMMAND --help, or pneuma help COMMAND, for details)\n"
     "\n"
     "commands:\n"
     "  run GRAPH      run a graph in simulated time and log its signals\n"
@@ -14,7 +14,7 @@ const char* kUsage =
     "  blocks [TYPE]  list block types with ports, units, parameters, defaults, ranges\n"
     "  graph GRAPH    print the wired graph as Graphviz DOT, with the schedule order\n"
     "  swap BLOCK TYPE --socket S   hot-swap a block of a running graph\n"
-    "  set BLOCK.PARAM=V --socket S change a parameter of a running graph\n"
+    "  set BLOCK.PARAM=V... --socket S  change parameters of a running graph\n"
     "  status --socket S            blocks, libraries, tick counters of a running graph\n"
 #ifdef PNEUMA_HAVE_REPRODUCE
     "  reproduce      run the paper's cases, write figures, metrics.csv and REPORT.md\n"
@@ -25,6 +25,25 @@ const char* kUsage =
     "\n"
     "exit codes: 0 ok, 1 runtime or validation error, 2 usage error\n";
 
+using Command = int (*)(const pneuma::cli::Args&);
+
+Command find_command(const std::string& name) {
+  using namespace pneuma::cli;
+  static const std::pair<const char*, Command> kCommands[] = {
+      {"run", cmd_run},       {"check", cmd_check}, {"blocks", cmd_blocks}, {"graph", cmd_graph},
+      {"swap", cmd_swap},     {"set", cmd_set},     {"status", cmd_status},
+#ifdef PNEUMA_HAVE_REPRODUCE
+      {"reproduce", cmd_reproduce},
+#endif
+#ifdef PNEUMA_HAVE_IDENTIFY
+      {"identify", cmd_identify},
+#endif
+  };
+  for (const auto& [n, f] : kCommands)
+    if (name == n) return f;
+  return nullptr;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,34 +51,33 @@ int main(int argc, char** argv) {
     std::cerr << kUsage;
     return 2;
   }
-  const std::string cmd = argv[1];
+  std::string cmd = argv[1];
   pneuma::cli::Args args(argv + 2, argv + argc);
-  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-    std::cout << kUsage;
+  if (cmd == "--version" || cmd == "version") {
+    std::cout << "pneuma " << pneuma::kVersion << "\n";
     return 0;
   }
-  if (cmd == "--version") {
-    std::cout << "pneuma 0.1.0\n";
-    return 0;
+  if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+    if (args.empty()) {
+      std::cout << kUsage;
+      return 0;
+    }
+    cmd = args[0];  // pneuma help COMMAND is pneuma COMMAND --help
+    if (!find_command(cmd)) {
+      std::cerr << "pneuma help: unknown command '" << cmd << "'\n\n" << kUsage;
+      return 2;
+    }
+    args = {"--help"};
+  }
+  const Command run = find_command(cmd);
+  if (!run) {
+    std::cerr << "pneuma: unknown command '" << cmd << "'\n\n" << kUsage;
+    return 2;
   }
   try {
-    if (cmd == "run") return pneuma::cli::cmd_run(args);
-    if (cmd == "check") return pneuma::cli::cmd_check(args);
-    if (cmd == "blocks") return pneuma::cli::cmd_blocks(args);
-    if (cmd == "graph") return pneuma::cli::cmd_graph(args);
-    if (cmd == "swap") return pneuma::cli::cmd_swap(args);
-    if (cmd == "set") return pneuma::cli::cmd_set(args);
-    if (cmd == "status") return pneuma::cli::cmd_status(args);
-#ifdef PNEUMA_HAVE_REPRODUCE
-    if (cmd == "reproduce") return pneuma::cli::cmd_reproduce(args);
-#endif
-#ifdef PNEUMA_HAVE_IDENTIFY
-    if (cmd == "identify") return pneuma::cli::cmd_identify(args);
-#endif
+    return run(args);
   } catch (const std::exception& e) {
     std::cerr << "pneuma " << cmd << ": error: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "pneuma: unknown command '" << cmd << "'\n\n" << kUsage;
-  return 2;
 }

@@ -1,7 +1,7 @@
 # pneuma reproduce (issue 5): runs configs/paper/ in process, writes metrics.csv,
-# REPORT.md and gnuplot figures. The CLI links this library and dispatches `reproduce`.
+# REPORT.md and gnuplot figures. The CLI links this library and calls reproduce::run()
+# (reproduce.hpp) from its front-end, tools/cli/cmd_reproduce.cpp.
 add_library(pneuma_reproduce STATIC reproduce.cpp cases.cpp metrics.cpp plots.cpp report.cpp claims.cpp)
-target_include_directories(pneuma_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-  PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
-target_link_libraries(pneuma_reproduce PUBLIC pneuma_core PRIVATE Boost::program_options Threads::Threads)
+target_include_directories(pneuma_reproduce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pneuma_reproduce PUBLIC pneuma_core PRIVATE Threads::Threads)
 target_compile_definitions(pneuma_reproduce PRIVATE PNEUMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,13 +1,12 @@
-// pneuma reproduce [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots]
+// pneuma reproduce (the command's front-end is tools/cli/cmd_reproduce.cpp)
 // Runs every case of configs/paper/ (one Graph per case, cases spread over the cores),
 // then writes DIR/metrics.csv, DIR/REPORT.md, DIR/data/*.dat and, with gnuplot, one PNG
 // and one SVG per figure. Exit: 0 ok; 1 a case failed to load or run, or figures were
 // asked for and gnuplot is missing or failed (metrics.csv and REPORT.md are still written);
-// 2 usage.
+// 2 usage (the front-end's).
 #include <unistd.h>
 
 #include <atomic>
-#include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -17,14 +16,14 @@
 #include <thread>
 
 #include "cases.hpp"
-#include "commands.hpp"
 #include "plots.hpp"
+#include "pneuma/core/progress.hpp"
 #include "report.hpp"
+#include "reproduce.hpp"
 
-namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
-namespace pneuma::cli {
+namespace pneuma::reproduce {
 
 namespace {
 
@@ -38,16 +37,15 @@ template <class F>
 void parallel_for(std::size_t n, unsigned threads, bool bar, const char* what, F job) {
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex out;
+  ProgressBar progress(what, bar);
   auto worker = [&] {
     for (std::size_t i; (i = next++) < n;) {
       job(i);
       const std::size_t d = ++done;
       if (bar) {
         std::lock_guard<std::mutex> l(out);
-        const int w = 40, k = static_cast<int>(w * d / n);
-        std::fprintf(stderr, "\r%-8s [%s%s] %zu/%zu", what, std::string(k, '#').c_str(), std::string(w - k, ' ').c_str(),
-                     d, n);
-        if (d == n) std::fprintf(stderr, "\n");
+        progress.update(static_cast<double>(d) / static_cast<double>(n), std::to_string(d) + "/" + std::to_string(n));
+        if (d == n) progress.finish();
       }
     }
   };
@@ -58,39 +56,15 @@ void parallel_for(std::size_t n, unsigned threads, bool bar, const char* what, F
 
 }  // namespace
 
-int cmd_reproduce(const Args& args) {
-  const char* usage = "usage: pneuma reproduce [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots]";
-  po::options_description o("options");
-  o.add_options()("help,h", "show this help")("out,o", po::value<std::string>()->default_value("reproduction"),
-                                               "output folder (created)")(
-      "only", po::value<std::string>()->default_value("*"), "glob over case names, e.g. 'fig1[01]_*' or '*_servo_*'")(
-      "configs", po::value<std::string>(), "folder of the case graphs (default: ./configs/paper, else the source tree's)")(
-      "jobs,j", po::value<unsigned>()->default_value(0), "threads (0: one per core)")(
-      "no-plots", "do not run gnuplot (data and scripts are still written)")("list", "print the case names and exit");
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(o).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "pneuma reproduce: " << e.what() << "\n" << usage << "\n" << o;
-    return 2;
-  }
-  if (vm.count("help")) {
-    std::cout << usage << "\n\nRuns the paper's cases (configs/paper/, one graph per case named\n"
-              << "figNN_PLANT[_OBJECT]_CONTROLLER), writes DIR/metrics.csv, DIR/REPORT.md, DIR/data/ and,\n"
-              << "with gnuplot (Debian: gnuplot-nox), DIR/FIG_PLANT.png and .svg per figure.\n"
-              << "Exit 1 when a case fails to load, or when gnuplot is missing or fails without --no-plots.\n\n"
-              << o;
-    return 0;
-  }
-  const std::string out = vm["out"].as<std::string>();
-  const std::string configs = vm.count("configs") ? vm["configs"].as<std::string>() : default_configs();
-  const auto ids = reproduce::discover_cases(configs, vm["only"].as<std::string>());
+int run(const Options& opt) {
+  const std::string out = opt.out;
+  const std::string configs = !opt.configs.empty() ? opt.configs : default_configs();
+  const auto ids = reproduce::discover_cases(configs, opt.only);
   if (ids.empty()) {
-    std::cerr << "pneuma reproduce: no case in '" << configs << "' matches '" << vm["only"].as<std::string>() << "'\n";
-    return 2;
+    std::cerr << "pneuma reproduce: no case in '" << configs << "' matches '" << opt.only << "'\n";
+    return 1;
   }
-  if (vm.count("list")) {
+  if (opt.list) {
     for (const auto& id : ids) std::cout << id.name << "\n";
     return 0;
   }
@@ -100,7 +74,7 @@ int cmd_reproduce(const Args& args) {
     std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
     return 1;
   }
-  unsigned jobs = vm["jobs"].as<unsigned>();
+  unsigned jobs = opt.jobs;
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
   const bool bar = isatty(STDERR_FILENO) != 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -129,7 +103,7 @@ int cmd_reproduce(const Args& args) {
   for (const auto& [g, f] : figs) scripts.push_back(reproduce::write_figure_script(out, f));
   bool plotted = false;
   std::string plot_note;
-  if (vm.count("no-plots")) {
+  if (!opt.plots) {
     plot_note = "figures not drawn (--no-plots); scripts in plots/";
   } else if (!reproduce::have_gnuplot()) {
     plot_note = "gnuplot not found: figures not drawn (install it: apt-get install -y --no-install-recommends gnuplot-nox; "
@@ -149,7 +123,7 @@ int cmd_reproduce(const Args& args) {
     plotted = true;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  reproduce::ReportInfo info{configs, vm["only"].as<std::string>(), jobs, wall, plotted, plot_note};
+  reproduce::ReportInfo info{configs, opt.only, jobs, wall, plotted, plot_note};
   reproduce::write_metrics_csv(out + "/metrics.csv", runs);
   reproduce::write_report(out + "/REPORT.md", runs, figs, info);
   std::fprintf(stderr, "%zu cases, %zu figures in %.1f s on %u threads: %s/REPORT.md, %s/metrics.csv\n", runs.size(),
@@ -157,4 +131,4 @@ int cmd_reproduce(const Args& args) {
   return rc;
 }
 
-}  // namespace pneuma::cli
+}  // namespace pneuma::reproduce

@@ -1,6 +1,7 @@
 // Blocks that misbehave on purpose, for the framework's own tests.
 #include <ctime>
 #include <stdexcept>
+#include <string>
 
 #include "pneuma/plugin.hpp"
 
@@ -49,16 +50,18 @@ class Misbehaves final : public pneuma::Block {
   void configure(pneuma::Config& c) override {
     throw_at_ = c.integer("throw_at", {.def = -1});
     fault_at_ = c.integer("fault_at", {.def = -1});
+    message_ = c.text("message", {.def = "sensor driver crashed", .doc = "what the exception says"});
     c.output("y", y_);
   }
   void step(const pneuma::Tick& tk) override {
-    if (tk.n == throw_at_) throw std::runtime_error("sensor driver crashed");
+    if (tk.n == throw_at_) throw std::runtime_error(message_);
     if (tk.n == fault_at_) fault("NaN on input");
     y_ = static_cast<double>(tk.n);
   }
 
  private:
   std::int64_t throw_at_ = -1, fault_at_ = -1;
+  std::string message_;
   pneuma::Output<double> y_;
 };
 

@@ -1,10 +1,20 @@
 // The live control channel of a running graph: a Unix domain socket (mode 0600), one
-// request per connection, one line each:
-//   swap BLOCK TYPE [KEY=VALUE]... [library=PATH]   replace a block (TYPE "-" = same type)
-//   set BLOCK.PARAM=VALUE...                         new parameters, state kept (a swap)
-//   status                                          blocks, types, libraries, tick counters
-// The answer starts with "ok" or "error:". Swaps are prepared on the server's thread and
-// committed by the stepping thread at the next tick boundary (on_tick_boundary()).
+// request per connection, one JSON object per line each way (so that values keep their
+// spaces, paths and vectors, and answers are read by programs as easily as by people):
+//   {"op": "swap", "block": "imp", "type": "impedance.hammerstein",
+//    "params": {"K_d": "10N/mm", "alpha0": [0, 0, 1, 0]}, "library": "/path/to/lib.so"}
+//        replace a block ("type" left out or "-": the same type, new parameters)
+//   {"op": "set", "blocks": {"imp": {"gamma_scale": "2e6"}, "amp": {"k": 3}}}
+//        new parameters, state kept: one swap per block, all committed at the same tick
+//        boundary (in the order given; if one is refused the later ones are not made)
+//   {"op": "status"}
+//        tick counters, wake-up latency, every block with its type, library and period
+// Every answer is an object with "ok": true and the facts (status; or the tick the
+// change took effect, the tick it was asked at, and "changes": [{block, from, to,
+// params}]), or "ok": false and "error": the reason. Parameter values are YAML values
+// as a graph file takes them: strings ("10N/mm"), numbers, booleans, arrays, objects.
+// Swaps are prepared on the server's thread and committed by the stepping thread at the
+// next tick boundary (on_tick_boundary()).
 //
 // No client can stop or stall the run: the server serves up to kMaxClients connections
 // at once from one poll loop (a slow client holds only its own slot), each request has
@@ -23,10 +33,11 @@
 #include <thread>
 #include <vector>
 
+#include "pneuma/core/events.hpp"
 #include "pneuma/core/graph.hpp"
-#include "pneuma/core/runner.hpp"
-#include "pneuma/core/spsc_queue.hpp"
+#include "pneuma/core/json.hpp"
 #include "pneuma/core/swap.hpp"
+#include "pneuma/spsc_queue.hpp"
 
 namespace pneuma {
 
@@ -43,36 +54,51 @@ class ControlServer {
   ControlServer(const ControlServer&) = delete;
   ControlServer& operator=(const ControlServer&) = delete;
 
-  void start();
+  /// Serves from a thread of its own; the swaps and sets it makes are recorded in
+  /// `events` too when given (as they are committed).
+  void start(EventLog* events = nullptr);
   void stop();
-  /// Stepping thread, between two ticks: commits a pending swap unless the server has
-  /// given up on it. No allocation, no lock, no wait.
+  /// Stepping thread, between two ticks: commits a pending batch of swaps unless the
+  /// server has given up on it. No allocation, no lock, no wait.
   void on_tick_boundary() noexcept {
-    SwapPlan* p = nullptr;
-    if (!to_rt_.try_pop(p)) return;
+    Batch* b = nullptr;
+    if (!to_rt_.try_pop(b)) return;
     int expected = 0;
-    if (p->claim.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) commit(*p);
+    if (b->claim.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) commit(*b);
   }
   /// Published by the stepping thread for `status`.
   std::atomic<std::int64_t> ticks{0}, overruns{0}, skipped{0}, last_wake_ns{0}, max_wake_ns{0};
   /// Swaps and parameter changes made through the socket (after stop()).
   std::vector<Event> events() const;
+  /// The status answer (what {"op": "status"} gets).
+  Json status() const;
   const std::string& path() const { return path_; }
 
  private:
   struct Client;
   struct InFlight;
+  /// The swaps of one request, committed at one tick boundary. `claim`: 0 queued, 1 taken
+  /// by the stepping thread, 2 given up by the server (the stepping thread then leaves
+  /// it alone); `done` is set by the stepping thread after the last commit.
+  struct Batch {
+    std::vector<SwapPlan*> plans;
+    std::atomic<int> claim{0};
+    std::atomic<bool> done{false};
+  };
   void serve();
   void accept_clients();
   void read_from(Client& c);
   void write_to(Client& c);
   void reply(Client& c, const std::string& text);
+  void reply_error(Client& c, const std::string& why);
   void request(Client& c, const std::string& line);
-  void start_swap(Client& c, const std::string& block, const std::string& type, const std::vector<std::string>& kv,
-                  const std::string& library, const char* kind);
+  struct Change {
+    std::string block, type, library;
+    YNode params;
+  };
+  void start_swaps(Client& c, const char* kind, std::vector<Change> changes);
   void poll_swap(bool stopping);
-  std::string status() const;
-  void commit(SwapPlan& p) noexcept;
+  void commit(Batch& b) noexcept;
 
   Graph& g_;
   std::string path_;
@@ -81,16 +107,20 @@ class ControlServer {
   int wake_[2] = {-1, -1};
   std::thread thread_;
   std::vector<std::unique_ptr<Client>> clients_;
-  std::unique_ptr<InFlight> in_flight_;  // one swap at a time: commits never overlap
-  std::vector<std::unique_ptr<SwapPlan>> abandoned_;  // given up on while queued; freed after the run
-  SpscQueue<SwapPlan*> to_rt_{4};
+  std::unique_ptr<InFlight> in_flight_;  // one request at a time: commits never overlap
+  std::vector<std::unique_ptr<InFlight>> abandoned_;  // given up on while queued; freed after the run
+  SpscQueue<Batch*> to_rt_{4};
+  EventLog* log_ = nullptr;
   mutable std::mutex events_mutex_;  // server thread vs the caller of events(); never the stepping thread
   std::vector<Event> events_;
 };
 
-/// Client side: sends one request line, returns the answer ("error: ..." when the
+/// Client side: sends one request line, returns the answer line ("error: ..." when the
 /// socket cannot be reached, when its listener runs as another user than this process
 /// and root, or when no whole answer comes within `timeout_ms` in all).
 std::string control_request(const std::string& socket_path, const std::string& line, int timeout_ms = 5000);
+/// The same with a JSON request and answer: {"ok": false, "error": ...} when the socket
+/// cannot be reached or the answer is no JSON object.
+Json control_call(const std::string& socket_path, const Json& request, int timeout_ms = 5000);
 
 }  // namespace pneuma

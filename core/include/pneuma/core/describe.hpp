@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pneuma/core/graph.hpp"
+#include "pneuma/core/json.hpp"
 #include "pneuma/core/plugin_loader.hpp"
 
 namespace pneuma {
@@ -23,6 +24,11 @@ struct TypeDescription {
 
 TypeDescription describe_type(const PluginLibrary& lib, const BlockType& type);
 void print_description(std::ostream& os, const TypeDescription& d);
+/// The same facts as JSON (`pneuma blocks --json`): type, doc, library {version, path},
+/// inputs and outputs {name, type, kind, size, unit, doc; outputs: depends_on},
+/// parameters {name, kind, unit, default, range, required, doc}, uses_update,
+/// drives_actuators, error (when the type could not describe itself).
+Json describe_json(const TypeDescription& d);
 void print_dot(std::ostream& os, const Graph& g);
 
 }  // namespace pneuma

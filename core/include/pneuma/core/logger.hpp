@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "pneuma/core/graph.hpp"
+#include "pneuma/spsc_queue.hpp"
 
 namespace pneuma {
 
@@ -30,6 +31,9 @@ class LogSink {
   /// One row: tick time in ns, then the raw values (double bits, int64 or 0/1).
   virtual void row(std::int64_t t_ns, std::span<const std::uint64_t> values, std::span<const Kind> kinds) = 0;
   virtual void flush() = 0;
+  /// After the last row: flushes and releases the output; throws like flush() when the
+  /// kernel reports an error only now (close(2) can: NFS, some full disks).
+  virtual void close() { flush(); }
 };
 
 /// CSV: header `t,blk.port,...`; t in seconds exact to the nanosecond; doubles in the
@@ -44,6 +48,7 @@ class CsvSink final : public LogSink {
   void header(const std::vector<std::string>& names) override;
   void row(std::int64_t t_ns, std::span<const std::uint64_t> values, std::span<const Kind> kinds) override;
   void flush() override;
+  void close() override;
 
  private:
   static constexpr std::size_t kBuffer = 1 << 16, kRowRoom = 4096;
@@ -76,15 +81,15 @@ class Logger {
   /// After tick n has run: copies the row if n is a logging tick. Real-time safe.
   void sample(std::int64_t n) noexcept {
     if (n % period_ != 0) return;
-    std::size_t h = head_.load(std::memory_order_relaxed);
-    while (h - tail_.load(std::memory_order_acquire) >= capacity_) {
+    std::uint64_t* r = ring_.write_slot();
+    while (r == nullptr) {
       if (policy_ == FullPolicy::drop) {
         dropped_.fetch_add(1, std::memory_order_relaxed);
         return;
       }
       std::this_thread::yield();
+      r = ring_.write_slot();
     }
-    std::uint64_t* r = &ring_[(h & (capacity_ - 1)) * width_];
     r[0] = static_cast<std::uint64_t>(n);
     for (std::size_t c = 0; c < cols_.size(); ++c) {
       const SignalRef& s = cols_[c];
@@ -96,10 +101,10 @@ class Logger {
       }
       r[c + 1] = v;
     }
-    head_.store(h + 1, std::memory_order_release);
+    ring_.publish();
   }
-  /// Writes everything queued, stops the writer and flushes the sink. Never throws: a
-  /// failure is in error().
+  /// Writes everything queued, stops the writer, flushes and closes the sink. Never
+  /// throws: a failure (of a write, of the flush, of the close) is in error().
   void stop();
   std::uint64_t dropped() const { return dropped_.load(); }
   std::uint64_t written() const { return written_.load(); }
@@ -119,10 +124,7 @@ class Logger {
   std::int64_t tick_ns_, period_;
   LogSink& sink_;
   FullPolicy policy_;
-  std::size_t capacity_, width_;
-  std::unique_ptr<std::uint64_t[]> ring_;
-  alignas(64) std::atomic<std::size_t> head_{0};
-  alignas(64) std::atomic<std::size_t> tail_{0};
+  SpscQueue<std::uint64_t> ring_;  // a row: the tick, then one raw value per column
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> dropped_{0}, written_{0}, lost_{0};
   std::atomic<std::int64_t> error_tick_{-1};

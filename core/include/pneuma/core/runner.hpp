@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pneuma/core/events.hpp"
 #include "pneuma/core/graph.hpp"
 #include "pneuma/core/histogram.hpp"
 #include "pneuma/core/logger.hpp"
@@ -25,7 +26,7 @@ struct RunOptions {
   LogSink* sink = nullptr;         ///< null: no log
   std::vector<SignalRef> columns;  ///< what to log
   std::int64_t log_period_ticks = 1;
-  bool progress = false;  ///< progress bar on stderr after one second of wall time
+  bool progress = false;  ///< progress bar on stderr after one second of wall time (core/progress.hpp)
   Pacing pacing = Pacing::none;
   int priority = 0;   ///< SCHED_FIFO priority with Pacing::realtime; 0 = the graph's
   int cpu = -2;       ///< CPU to pin to; -2 = the graph's, -1 = any
@@ -33,11 +34,9 @@ struct RunOptions {
   ControlServer* control = nullptr;  ///< live swaps and status (started and stopped by run_graph)
   /// Called (on the log writer's thread) when writing the log fails, with the reason.
   std::function<void(const std::string&)> on_log_error;
-};
-
-struct Event {
-  std::int64_t tick;
-  std::string kind, block, detail;
+  /// Where the events go as they happen (a file); null: a log in memory only. Either way
+  /// RunResult::events has them all at the end.
+  EventLog* events = nullptr;
 };
 
 /// Timing of a wall-clock run.
@@ -68,7 +67,7 @@ struct RunResult {
   std::string log_error;        ///< the log writer's first error ("" when none); also an event
   std::uint64_t log_lost = 0;   ///< rows the failed writer could not write
   double wall_s = 0.0;
-  std::vector<Event> events;
+  std::vector<Event> events;  ///< by tick
   TimingStats timing;  ///< filled by paced runs
 };
 
@@ -88,11 +87,5 @@ RunResult run_graph(Graph& g, const RunOptions& opts);
 
 /// Log columns from the graph's log section (or every output); errors go to diags.
 std::vector<SignalRef> log_columns(const Graph& g, Diagnostics& diags);
-
-/// The events as CSV: `t,tick,event,block,detail` rows.
-std::string events_csv(const Graph& g, const std::vector<Event>& events);
-/// Writes events_csv(); throws std::runtime_error naming the path and the errno text when
-/// the file cannot be written.
-void write_events(const std::string& path, const Graph& g, const std::vector<Event>& events);
 
 }  // namespace pneuma

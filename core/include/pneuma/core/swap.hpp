@@ -31,9 +31,6 @@ struct SwapPlan {
   std::int64_t at_tick = -1;               ///< scheduled swaps
   std::atomic<std::int64_t> committed_tick{-1};
   std::atomic<bool> refused{false};
-  /// Who owns a queued live swap: 0 queued, 1 taken by the stepping thread, 2 given up
-  /// by the control server (the stepping thread then leaves it alone).
-  std::atomic<int> claim{0};
   Location loc;
 };
 

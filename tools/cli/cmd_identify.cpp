@@ -1,5 +1,6 @@
-// `pneuma identify`: fit the environment or the Hammerstein model to logs (Ceres) and write
-// the parameter YAML, the JSON summary, the traces and plots. 0 ok, 1 error, 2 usage.
+// `pneuma identify`: the front-end of identification/ (job.hpp): the options become a Job
+// (over the job file's, when one is given), run_job fits and writes, this prints the
+// report. 0 ok, 1 error (bad input, a rejected fit), 2 usage.
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -22,12 +23,16 @@ const char* kUsage =
     "         cubic    F = K_e Δx + K3_e Δx³ + C_e Δẋ + M_e Δẍ (eq. 27; --fix K_e=0 for eq. 27 as printed)\n"
     "         hammerstein  V_e = α4 F_e³ + α3 F_e² + α2 F_e + α1, M'Δẍ' + C'Δẋ' + K'Δx' = V_e\n"
     "  Several CSV files are fitted jointly (shared parameters). Columns are pneuma log names\n"
-    "  (block.port, block.port[i]); a SCALE is a number or a unit (mm, kN, ms) taking the column to SI.\n";
+    "  (block.port, block.port[i]); a SCALE is a number, a quantity (10mm) or a unit (mm, kN, ms) taking\n"
+    "  the column to SI. Times, lengths, forces and frequencies may carry units (--from 2s, --lever 100mm).\n";
 
-std::pair<std::string, double> name_value(const std::string& s) {
-  const auto eq = s.find('=');
-  if (eq == std::string::npos || eq == 0) throw po::error("expected NAME=VALUE, got '" + s + "'");
-  return {s.substr(0, eq), ident::parse_scale(s.substr(eq + 1), s.substr(0, eq))};
+// An option's number in `unit` (a usage error when it is none).
+double value_of(const po::variables_map& vm, const char* opt, const char* unit) {
+  try {
+    return ident::parse_value(vm[opt].as<std::string>(), unit, std::string("--") + opt);
+  } catch (const ident::InputError& e) {
+    throw po::error(e.what());
+  }
 }
 
 }  // namespace
@@ -38,20 +43,20 @@ int cmd_identify(const Args& args) {
       ("t", po::value<std::string>(), "time column [s] (default t)")
       ("x", po::value<std::string>(), "environment: motion along the contact coordinate")
       ("x-scale", po::value<std::string>(), "to metres, e.g. 0.1 for R·θ at R = 0.1 m, or mm")
-      ("x-offset", po::value<double>(), "added after scaling [m]")
+      ("x-offset", po::value<std::string>(), "added after scaling [m]")
       ("f", po::value<std::string>(), "environment: force magnitude column (default ft.force)")
       ("f-scale", po::value<std::string>(), "to newtons (e.g. -1 for a signed component)")
       ("u", po::value<std::string>(), "hammerstein: force error F_e [N] (default imp.force_error)")
       ("y", po::value<std::string>(), "hammerstein: Δx' [m] (default imp.dx)")
       ("y-scale", po::value<std::string>(), "to metres")
-      ("from", po::value<double>(), "first time [s]")("to", po::value<double>(), "last time [s]")
-      ("resample", po::value<double>(), "resample onto this period [s] (needed for irregular time)")
-      ("lowpass", po::value<double>(), "zero-phase 2nd-order low-pass on every signal [Hz]")
+      ("from", po::value<std::string>(), "first time [s]")("to", po::value<std::string>(), "last time [s]")
+      ("resample", po::value<std::string>(), "resample onto this period [s] (needed for irregular time)")
+      ("lowpass", po::value<std::string>(), "zero-phase 2nd-order low-pass on every signal [Hz]")
       ("validation", po::value<double>(), "held-out fraction at the end of each file (default 0.3)")
       ("knots", po::value<int>(), "environment: time-varying stiffness through N knots (default 1: constant)")
       ("bilateral", "environment: no unilateral contact (force may pull)")
       ("sg-window", po::value<int>(), "Savitzky–Golay window for Δẋ, Δẍ [samples, odd] (default 21)")
-      ("contact-threshold", po::value<double>(), "force that counts as contact [N] (default max(0.5, 5 % of max))")
+      ("contact-threshold", po::value<std::string>(), "force that counts as contact [N] (default max(0.5, 5 % of max))")
       ("fix", po::value<std::vector<std::string>>()->composing(), "NAME=VALUE: hold a parameter (repeatable)")
       ("init", po::value<std::vector<std::string>>()->composing(), "NAME=VALUE: initial value (repeatable)")
       ("loss", po::value<std::string>(), "none | huber | cauchy | soft_l1")("loss-scale", po::value<double>(), "robust loss scale")
@@ -62,12 +67,12 @@ int cmd_identify(const Args& args) {
       ("continuity", po::value<double>(), "hammerstein: weight of the continuity residuals (default 10)")
       ("out,o", po::value<std::string>(), "output folder (default identify-out)")
       ("block", po::value<std::string>(), "block the YAML overrides (default servo / imp)")
-      ("lever", po::value<double>(), "environment: x is the arc R θ at this R [m]; writes env_position")
+      ("lever", po::value<std::string>(), "environment: x is the arc R θ at this R [m]; writes env_position")
       ("axis", po::value<std::string>(), "x | y: joint axis of that arc (default y)")
       ("min-fit", po::value<double>(), "reject (exit 1, no identified.yaml) a fit below this % on the validation data "
                                         "(default 50: a residual half the signal's spread)")
-      ("no-plots", "skip the SVG plots")("progress", "print a progress line per solver iteration")
-      ("quiet", "no progress line");
+      ("no-plots", "skip the SVG plots")("progress", "draw a progress bar of the solver's iterations")
+      ("quiet", "no progress bar (default: one for long records when stderr is a terminal)");
   po::options_description hidden;
   hidden.add_options()("positional", po::value<std::vector<std::string>>(), "");
   po::options_description all;
@@ -101,25 +106,30 @@ int cmd_identify(const Args& args) {
     if (job.files.empty()) throw po::error("no CSV files to fit");
     auto chan = [&](const char* role, const char* col, const char* scale) {
       if (vm.count(col)) job.data.channels[role].column = vm[col].as<std::string>();
-      if (scale && vm.count(scale)) job.data.channels[role].scale = ident::parse_scale(vm[scale].as<std::string>(), std::string("--") + scale);
+      if (scale && vm.count(scale)) try {
+          job.data.channels[role].scale =
+              ident::parse_scale(vm[scale].as<std::string>(), ident::role_unit(role), std::string("--") + scale);
+        } catch (const ident::InputError& e) {
+          throw po::error(e.what());
+        }
     };
     chan("x", "x", "x-scale");
     chan("f", "f", "f-scale");
     chan("u", "u", nullptr);
     chan("y", "y", "y-scale");
-    if (vm.count("x-offset")) job.data.channels["x"].offset = vm["x-offset"].as<double>();
+    if (vm.count("x-offset")) job.data.channels["x"].offset = value_of(vm, "x-offset", "m");
     for (auto it = job.data.channels.begin(); it != job.data.channels.end();)
       it = it->second.column.empty() ? job.data.channels.erase(it) : std::next(it);
     if (vm.count("t")) job.data.time_column = vm["t"].as<std::string>();
-    if (vm.count("from")) job.data.t_begin = vm["from"].as<double>();
-    if (vm.count("to")) job.data.t_end = vm["to"].as<double>();
+    if (vm.count("from")) job.data.t_begin = value_of(vm, "from", "s");
+    if (vm.count("to")) job.data.t_end = value_of(vm, "to", "s");
     if (vm.count("resample")) {
-      job.data.resample_s = vm["resample"].as<double>();
+      job.data.resample_s = value_of(vm, "resample", "s");
       if (!(job.data.resample_s > 0.0 && std::isfinite(job.data.resample_s)))
         throw po::error("--resample must be a period > 0 s (e.g. 0.001); leave it out to keep the log's own step");
     }
     if (vm.count("lowpass")) {
-      job.data.lowpass_hz = vm["lowpass"].as<double>();
+      job.data.lowpass_hz = value_of(vm, "lowpass", "Hz");
       if (!(job.data.lowpass_hz > 0.0 && std::isfinite(job.data.lowpass_hz)))
         throw po::error("--lowpass must be a cutoff > 0 Hz; leave it out for no filter");
     }
@@ -139,13 +149,14 @@ int cmd_identify(const Args& args) {
     if (vm.count("bilateral")) job.env.unilateral = false;
     if (vm.count("sg-window")) job.env.sg_window = vm["sg-window"].as<int>();
     if (job.env.sg_window < 5 || job.env.sg_window % 2 == 0) throw po::error("--sg-window must be odd and >= 5");
-    if (vm.count("contact-threshold")) job.env.contact_threshold_n = vm["contact-threshold"].as<double>();
+    if (vm.count("contact-threshold")) job.env.contact_threshold_n = value_of(vm, "contact-threshold", "N");
     for (const char* k : {"fix", "init"})
       if (vm.count(k))
         for (const auto& s : vm[k].as<std::vector<std::string>>()) {
-          const auto [n, v] = name_value(s);
-          (k[0] == 'f' ? job.env.fixed : job.env.init)[n] = v;
-          (k[0] == 'f' ? job.ham.fixed : job.ham.init)[n] = v;
+          const auto eq = s.find('=');
+          if (eq == std::string::npos || eq == 0) throw po::error("--" + std::string(k) + ": expected NAME=VALUE, got '" + s + "'");
+          // converted by finish_job once the model and its length unit are known
+          job.settings.push_back({s.substr(0, eq), s.substr(eq + 1), k[0] == 'f', {}, "--" + std::string(k)});
         }
     if (vm.count("normalise")) {
       const auto n = vm["normalise"].as<std::string>();
@@ -157,7 +168,7 @@ int cmd_identify(const Args& args) {
     if (vm.count("continuity")) job.ham.continuity_weight = vm["continuity"].as<double>();
     if (vm.count("out")) job.out_dir = vm["out"].as<std::string>();
     if (vm.count("block")) job.target.block = vm["block"].as<std::string>();
-    if (vm.count("lever")) job.target.lever_m = vm["lever"].as<double>();
+    if (vm.count("lever")) job.target.lever_m = value_of(vm, "lever", "m");
     if (vm.count("axis")) {
       const auto a = vm["axis"].as<std::string>();
       if (a != "x" && a != "y") throw po::error("--axis must be x or y");
@@ -178,29 +189,11 @@ int cmd_identify(const Args& args) {
 
   try {
     ident::finish_job(job);
-    std::vector<ident::Experiment> data;
-    std::size_t total = 0;
-    for (const auto& f : job.files) {
-      const ident::CsvTable table = ident::read_csv(f, ident::needed_columns(job.data));
-      for (const auto& w : table.warnings) std::cerr << w << "\n";
-      data.push_back(ident::make_experiment(table, job.data));
-      total += data.back().size();
-    }
-    if (job.progress_auto) job.env.control.progress = job.ham.control.progress = total >= 50000;
-    ident::FitResult r =
-        job.model == "hammerstein"
-            ? ident::fit_hammerstein(data, job.ham)
-            : ident::fit_environment(data, [&] {
-                ident::EnvOptions o = job.env;
-                o.model = job.model == "cubic" ? ident::EnvModel::cubic : ident::EnvModel::linear;
-                return o;
-              }());
-    ident::judge_fit(r, job.min_fit);
-    std::cout << ident::text_report(r);
-    for (const auto& p : ident::write_outputs(job.out_dir, r, job.target, job.files, job.plots))
-      std::cout << "wrote " << p << "\n";
-    if (!r.rejected.empty()) {
-      std::cerr << "pneuma identify: error: the fit is rejected: " << r.rejected << "; no identified.yaml was written "
+    const ident::JobResult r = ident::run_job(job, [](const std::string& w) { std::cerr << w << "\n"; });
+    std::cout << ident::text_report(r.fit);
+    for (const auto& p : r.written) std::cout << "wrote " << p << "\n";
+    if (!r.fit.rejected.empty()) {
+      std::cerr << "pneuma identify: error: the fit is rejected: " << r.fit.rejected << "; no identified.yaml was written "
                 << "(the report, summary.json and plots in " << job.out_dir << " say why)\n";
       return 1;
     }
