@@ -160,14 +160,25 @@ TEST(IdentCli, NumbersWithUnitsMeanWhatTheySay) {
 
   const fs::path d = scratch("units");
   const std::string log = excite_log().string();
-  // the command line: the same fit as --x-scale 0.1 --lever 0.1, x_e held at its true value
+  // a job file: the same fit as scale 0.1, lever 0.1 (main: K_e 0.909 N/mm, x_e 192 mm on
+  // a 1.1 m circle, exit 0)
+  std::ofstream(d / "job.yaml") << "model: linear\nfiles: [" << log << "]\nlever: 100mm\n"
+                                << "columns: {x: {column: 'enc.theta[1]', scale: 100mm}, f: ft.force}\n"
+                                << "fix: {M_e: 0}\nplots: false\nout: job\n";
+  const auto job = pneuma_cmd("identify --job " + (d / "job.yaml").string());
+  ASSERT_EQ(job.code, 0) << job.out;
+  const std::string job_json = slurp(d / "job" / "summary.json");
+  EXPECT_NEAR(json_value(job_json, "K_e"), 1e4, 200.0) << job_json;
+  EXPECT_NEAR(json_value(job_json, "x_e"), 0.017453, 0.00035) << job_json;
+  EXPECT_NE(slurp(d / "job" / "identified.yaml").find("on the 0.1 m circle"), std::string::npos);
+
+  // the command line, from 2 s on, x_e held at its true value
   const auto r = pneuma_cmd("identify linear " + log + " --x 'enc.theta[1]' --x-scale 100mm --lever 100mm --fix M_e=0 " +
                             "--fix x_e=17.453mm --from 2s --no-plots --out " + (d / "cli").string());
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string json = slurp(d / "cli" / "summary.json");
   EXPECT_NEAR(json_value(json, "K_e"), 1e4, 200.0) << json;
   EXPECT_DOUBLE_EQ(json_value(json, "x_e"), 0.017453) << json;
-  EXPECT_NE(slurp(d / "cli" / "identified.yaml").find("on the 0.1 m circle"), std::string::npos);
   // the fit starts at 2 s (less the half window of the differentiator)
   std::ifstream fit(d / "cli" / "fit.csv");
   std::string header, first;
@@ -176,15 +187,6 @@ TEST(IdentCli, NumbersWithUnitsMeanWhatTheySay) {
   const double t0 = std::stod(first.substr(first.find(',') + 1));
   EXPECT_GE(t0, 2.0) << first;
   EXPECT_LT(t0, 2.05) << first;
-
-  // a job file: the same numbers
-  std::ofstream(d / "job.yaml") << "model: linear\nfiles: [" << log << "]\nfrom: 2s\nlever: 100mm\n"
-                                << "columns: {x: {column: 'enc.theta[1]', scale: 100mm}, f: ft.force}\n"
-                                << "fix: {M_e: 0, x_e: 17.453mm}\nplots: false\nout: job\n";
-  const auto job = pneuma_cmd("identify --job " + (d / "job.yaml").string());
-  ASSERT_EQ(job.code, 0) << job.out;
-  EXPECT_EQ(nlohmann::json::parse(slurp(d / "job" / "summary.json"))["parameters"],
-            nlohmann::json::parse(json)["parameters"]);
 
   // a unit of the wrong kind is refused, naming both
   const auto bad = pneuma_cmd("identify linear " + log + " --x 'enc.theta[1]' --lever 100kg --out " + (d / "bad").string());
