@@ -48,7 +48,7 @@ TEST(SwapLive, ThroughTheSocketWithoutAMissedTick) {
       sock.string(), {{"op", "swap"},
                       {"block", "imp"},
                       {"type", "impedance.hammerstein"},
-                      {"params", {{"K_d", "10N/mm"}, {"C_d", "0.06N*s/mm"}, {"M_d", "1e-4N*s^2/mm"}, {"gamma_scale", 1e6}}}});
+                      {"params", {{"K_d", "10N/mm"}, {"C_d", "0.06N*s/mm"}, {"M_d", "1e-4N*s^2/mm"}}}});
   ASSERT_TRUE(ok["ok"].get<bool>()) << ok.dump();
   const long at = ok["tick"].get<long>();
   EXPECT_EQ(ok["ticks_later"].get<long>(), at - ok["requested_tick"].get<long>());
