@@ -171,7 +171,6 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
       char detail[96];
       std::snprintf(detail, sizeof detail, "t = %.3f / %.3f s  %.0fx real time", t, total_s, wall > 0 ? t / wall : 0.0);
       bar.update(total_s > 0 ? t / total_s : 1.0, detail);
-      return wall;
     };
     bool drew = false;
     for (std::int64_t n = 0; n < o.ticks; ++n) {
