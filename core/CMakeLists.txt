@@ -22,8 +22,11 @@ add_library(pneuma_core STATIC
   src/files.cpp
   src/yaml_tree.cpp
   src/units.cpp
+  src/port_units.cpp
+  src/durations.cpp
   src/graph_spec.cpp
   src/config_impl.cpp
+  src/config_relations.cpp
   src/schedule.cpp
   src/graph_build.cpp
   src/graph.cpp

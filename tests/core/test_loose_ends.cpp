@@ -112,7 +112,7 @@ TEST(LooseEnds, BlocksDescribesItselfAsJson) {
       tau = true;
       EXPECT_EQ(p["unit"], "s");
       EXPECT_EQ(p["default"], "0.01");
-      EXPECT_EQ(p["range"], "[1e-09, inf]");
+      EXPECT_EQ(p["range"], "(0, inf)");
       EXPECT_FALSE(p["required"].get<bool>());
     }
   EXPECT_TRUE(tau) << r.out;

@@ -86,7 +86,9 @@ TEST(ValvePwmModes, FillHoldAndVentPerMuscleWithTheMinimumPulse) {
   for (int k = 0; k < 20; ++k) {
     const auto v = pwm.step({0.5, 0.0, -0.25, 0.1});
     for (int j = 0; j < 8; ++j) open[j] += v[j];
-    if (k == 0) EXPECT_TRUE(v[0] && !v[1] && !v[2] && !v[3] && !v[4] && v[5] && v[6] && !v[7]);
+    if (k == 0) {
+      EXPECT_TRUE(v[0] && !v[1] && !v[2] && !v[3] && !v[4] && v[5] && v[6] && !v[7]);
+    }
   }
   EXPECT_EQ(open, (std::array<int, 8>{10, 0, 0, 0, 0, 5, 3, 0}));
   // A command changed within a period waits for the next one.

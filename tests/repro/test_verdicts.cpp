@@ -4,6 +4,7 @@
 // reproduced result (or silently "fixes" a documented failure) fails CI.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -65,17 +66,20 @@ TEST(ReproVerdicts, ImpactPeaksOnTheServo) {
 }
 
 // Fig. 11 (eq. 27, moving): above 100 N only with the planned reading of eq. 7; the working
-// HA stays below 5 N but its steady error is larger than the conventional one's (the
-// documented exception to issue 5's acceptance).
+// HA stays below 2 N and, since issue 13, tracks the moving surface with a tenth of the
+// conventional controller's steady error (it was the documented exception of issue 5).
 TEST(ReproVerdicts, Eq27MovingOnTheServo) {
   const CaseRun p = run("fig11_servo_planned");
   const CaseRun c = run("fig11_servo_conventional");
   const CaseRun w = run("fig11_servo_working");
   EXPECT_GT(p.m.max_force_n, 100.0);
   EXPECT_LT(c.m.max_force_n, 2.0);
-  EXPECT_LT(w.m.max_force_n, 5.0);
-  EXPECT_GT(w.m.steady_rms_n, 2.0 * c.m.steady_rms_n);
-  EXPECT_LT(w.alpha[2].back(), 0.5);  // α2 adapts down in the cubic environment
+  EXPECT_LT(w.m.max_force_n, 2.0);
+  EXPECT_LT(w.m.steady_rms_n, 0.5 * c.m.steady_rms_n);  // measured 0.017 vs 0.229 N
+  EXPECT_LE(w.m.impact_peak_n, c.m.impact_peak_n * 1.01 + 1e-3);
+  double a1 = 0;
+  for (double v : w.alpha[3]) a1 = std::max(a1, std::abs(v));
+  EXPECT_GT(a1, 0.1);  // α1 holds the surface's motion (≈ 0.5 N at its fastest)
 }
 
 // Experiments on the servo (square wave into hand-held objects, F_r = 3 N): the working HA
@@ -93,16 +97,22 @@ TEST(ReproVerdicts, ExperimentOnTheServoHaWorkingBeatsConventional) {
   EXPECT_TRUE(p.m.safety_hit);
 }
 
-// On the pneumatic wrist nothing of the paper is reproduced; guard what the report says:
-// with F_r = 3 N the working HA neither trips nor holds the force (errors of newtons, the
-// contact bounces), and with F_r = 0 the latched judger lets x_r follow x until the angle
-// limit trips.
+// On the pneumatic wrist (issue 12's cascade) both measured-law controllers hold the
+// contact: steady errors of tenths of a newton at F_r = 3 N, no trip, and at F_r = 0 the
+// judger lets a wrist that drifts off go instead of following it to the angle limit. The
+// paper's inner loop (the wristmfac rows) bounces with errors of newtons.
 TEST(ReproVerdicts, WristAsReported) {
-  const CaseRun w = run("fig06_wrist_working");
-  EXPECT_FALSE(w.m.safety_hit);
-  EXPECT_LT(w.m.max_force_n, 30.0);
-  EXPECT_GT(w.m.steady_rms_n, 1.0);
-  const CaseRun z = run("fig04_wrist_working", 5.0);
-  EXPECT_TRUE(z.m.safety_hit);
-  EXPECT_EQ(z.m.trip_reason, 3);  // angle
+  for (const char* c : {"fig06_wrist_working", "fig06_wrist_conventional"}) {
+    const CaseRun w = run(c);
+    EXPECT_FALSE(w.m.safety_hit) << c;
+    EXPECT_LT(w.m.steady_rms_n, 0.2) << c;
+    EXPECT_LT(w.m.steady_max_n, 0.5) << c;
+  }
+  for (const char* c : {"fig04_wrist_working", "fig11_wrist_working", "fig04_wrist_conventional"}) {
+    const CaseRun z = run(c);
+    EXPECT_FALSE(z.m.safety_hit) << c;
+    EXPECT_LT(z.m.max_force_n, 5.0) << c;
+  }
+  const CaseRun m = run("fig06_wristmfac_working");
+  EXPECT_GT(m.m.steady_rms_n, 1.0);
 }

@@ -1,25 +1,30 @@
-// pneuma reproduce (the command's front-end is tools/cli/cmd_reproduce.cpp)
-// Runs every case of configs/paper/ (one Graph per case, cases spread over the cores),
-// then writes DIR/metrics.csv, DIR/REPORT.md, DIR/data/*.dat and, with gnuplot, one PNG
-// and one SVG per figure. Exit: 0 ok; 1 a case failed to load or run, or figures were
-// asked for and gnuplot is missing or failed (metrics.csv and REPORT.md are still written);
-// 2 usage (the front-end's).
+// The reproduction as a library (reproduce.hpp; the command's front-end is
+// tools/cli/cmd_reproduce.cpp). Runs every case of configs/paper/ (one Graph per case,
+// cases spread over the cores), then writes DIR/metrics.csv, DIR/REPORT.md,
+// DIR/data/*.dat and, with gnuplot, one PNG and one SVG per figure. With `sweep` it runs
+// the family of sweep.hpp instead (the working HA against the conventional controller,
+// issue 13): prints the table, writes DIR/SWEEP.md, DIR/sweep.csv and DIR/sweep.png.
+// Exit: 0 ok; 1 no case matches, a case failed to load or run, or figures were asked for
+// and gnuplot is missing or failed (the tables are still written); 2 usage (the front-end's).
+#include <fnmatch.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <thread>
 
 #include "cases.hpp"
+#include "parallel.hpp"
 #include "plots.hpp"
 #include "pneuma/core/progress.hpp"
 #include "report.hpp"
 #include "reproduce.hpp"
+#include "sweep.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,26 +37,62 @@ std::string default_configs() {
   return std::string(PNEUMA_SOURCE_DIR) + "/configs/paper";
 }
 
-// Runs `n` jobs over `threads` threads; `job(i)` must be thread-safe.
-template <class F>
-void parallel_for(std::size_t n, unsigned threads, bool bar, const char* what, F job) {
-  std::atomic<std::size_t> next{0}, done{0};
-  std::mutex out;
-  ProgressBar progress(what, bar);
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      job(i);
-      const std::size_t d = ++done;
-      if (bar) {
-        std::lock_guard<std::mutex> l(out);
-        progress.update(static_cast<double>(d) / static_cast<double>(n), std::to_string(d) + "/" + std::to_string(n));
-        if (d == n) progress.finish();
-      }
+// DIR, DIR/data, DIR/plots; false (and the reason on stderr) when they cannot be made.
+bool make_output_folders(const std::string& out) {
+  std::error_code ec;
+  for (const char* sub : {"", "/data", "/plots"}) fs::create_directories(out + sub, ec);
+  if (ec) std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
+  return !ec;
+}
+
+// pneuma reproduce --sweep: the HA against the conventional controller over the family.
+int run_sweep(const std::string& out, const std::string& configs, const std::string& only, unsigned jobs, bool bar,
+              bool plots, bool list, bool outside) {
+  std::vector<reproduce::SweepCase> cases;
+  for (const auto& c : outside ? reproduce::sweep_outside() : reproduce::sweep_grid())
+    if (fnmatch(only.c_str(), c.name.c_str(), 0) == 0) cases.push_back(c);
+  if (cases.empty()) {
+    std::cerr << "pneuma reproduce: no sweep case matches '" << only << "'\n";
+    return 1;
+  }
+  if (list) {
+    for (const auto& c : cases) std::cout << c.name << "\n";
+    return 0;
+  }
+  if (!make_output_folders(out)) return 1;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<reproduce::SweepRow> rows(cases.size());
+  parallel_for(cases.size(), jobs, bar, "sweep", [&](std::size_t i) { rows[i] = reproduce::run_sweep_case(cases[i], configs); });
+  int rc = 0;
+  for (const auto& r : rows)
+    if (!r.error.empty()) {
+      std::cerr << "pneuma reproduce: " << r.c.name << ": " << r.error << "\n";
+      rc = 1;
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
+  reproduce::print_sweep_table(std::cout, rows);
+  reproduce::write_sweep_csv(out + "/sweep.csv", rows);
+  {
+    std::ofstream md(out + "/SWEEP.md");
+    md << "# Beyond the paper: working HA against conventional impedance (pneuma reproduce --sweep)\n\n"
+       << reproduce::sweep_summary_markdown(rows) << "\n![sweep](sweep.png)\n\n```\n";
+    reproduce::print_sweep_table(md, rows);
+    md << "```\n";
+  }
+  const std::string script = reproduce::write_sweep_figure(out, rows);
+  if (plots) {
+    std::string why;
+    if (!reproduce::have_gnuplot()) {
+      std::cerr << "pneuma reproduce: gnuplot not found: the figure is not drawn (plots/sweep.gp)\n";
+      rc = 1;
+    } else if (!reproduce::run_gnuplot(out, script, why)) {
+      std::cerr << "pneuma reproduce: " << why << "\n";
+      rc = 1;
+    }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "%zu sweep cases (%zu runs) in %.1f s on %u threads: %s/SWEEP.md, %s/sweep.csv%s\n", rows.size(),
+               2 * rows.size(), wall, jobs, out.c_str(), out.c_str(), plots ? (", " + out + "/sweep.png").c_str() : "");
+  return rc;
 }
 
 }  // namespace
@@ -59,6 +100,11 @@ void parallel_for(std::size_t n, unsigned threads, bool bar, const char* what, F
 int run(const Options& opt) {
   const std::string out = opt.out;
   const std::string configs = !opt.configs.empty() ? opt.configs : default_configs();
+  if (opt.sweep) {
+    unsigned jobs = opt.jobs;
+    if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+    return run_sweep(out, configs, opt.only, jobs, isatty(STDERR_FILENO) != 0, opt.plots, opt.list, opt.outside);
+  }
   const auto ids = reproduce::discover_cases(configs, opt.only);
   if (ids.empty()) {
     std::cerr << "pneuma reproduce: no case in '" << configs << "' matches '" << opt.only << "'\n";
@@ -68,12 +114,7 @@ int run(const Options& opt) {
     for (const auto& id : ids) std::cout << id.name << "\n";
     return 0;
   }
-  std::error_code ec;
-  for (const char* sub : {"", "/data", "/plots"}) fs::create_directories(out + sub, ec);
-  if (ec) {
-    std::cerr << "pneuma reproduce: cannot create '" << out << "': " << ec.message() << "\n";
-    return 1;
-  }
+  if (!make_output_folders(out)) return 1;
   unsigned jobs = opt.jobs;
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
   const bool bar = isatty(STDERR_FILENO) != 0;

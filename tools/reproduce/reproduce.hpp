@@ -13,6 +13,8 @@ struct Options {
   unsigned jobs = 0;                 ///< threads; 0 = one per core
   bool plots = true;                 ///< run gnuplot
   bool list = false;                 ///< print the case names and return
+  bool sweep = false;                ///< the family of sweep.hpp instead of the paper's cases
+  bool outside = false;              ///< with sweep: the cases outside the family
 };
 
 /// Runs the cases and writes the report; the exit code: 0 ok, 1 when no case matches,
