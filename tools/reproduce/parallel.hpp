@@ -3,11 +3,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdio>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "pneuma/core/progress.hpp"
 
 namespace pneuma::reproduce {
 
@@ -16,16 +17,15 @@ template <class F>
 void parallel_for(std::size_t n, unsigned threads, bool bar, const char* what, F job) {
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex out;
+  ProgressBar progress(what, bar);
   auto worker = [&] {
     for (std::size_t i; (i = next++) < n;) {
       job(i);
       const std::size_t d = ++done;
       if (bar) {
         std::lock_guard<std::mutex> l(out);
-        const int w = 40, k = static_cast<int>(w * d / n);
-        std::fprintf(stderr, "\r%-8s [%s%s] %zu/%zu", what, std::string(k, '#').c_str(), std::string(w - k, ' ').c_str(),
-                     d, n);
-        if (d == n) std::fprintf(stderr, "\n");
+        progress.update(static_cast<double>(d) / static_cast<double>(n), std::to_string(d) + "/" + std::to_string(n));
+        if (d == n) progress.finish();
       }
     }
   };

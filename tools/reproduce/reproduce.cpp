@@ -1,14 +1,14 @@
-// pneuma reproduce [--sweep] [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots]
-// Runs every case of configs/paper/ (one Graph per case, cases spread over the cores),
-// then writes DIR/metrics.csv, DIR/REPORT.md, DIR/data/*.dat and, with gnuplot, one PNG
-// and one SVG per figure. --sweep runs the family of sweep.hpp instead (the working HA
-// against the conventional controller, issue 13): prints the table, writes DIR/SWEEP.md,
-// DIR/sweep.csv and DIR/sweep.png. Exit: 0 ok; 1 a case failed to load or run, or figures
-// were asked for and gnuplot is missing or failed (the tables are still written); 2 usage.
+// The reproduction as a library (reproduce.hpp; the command's front-end is
+// tools/cli/cmd_reproduce.cpp). Runs every case of configs/paper/ (one Graph per case,
+// cases spread over the cores), then writes DIR/metrics.csv, DIR/REPORT.md,
+// DIR/data/*.dat and, with gnuplot, one PNG and one SVG per figure. With `sweep` it runs
+// the family of sweep.hpp instead (the working HA against the conventional controller,
+// issue 13): prints the table, writes DIR/SWEEP.md, DIR/sweep.csv and DIR/sweep.png.
+// Exit: 0 ok; 1 no case matches, a case failed to load or run, or figures were asked for
+// and gnuplot is missing or failed (the tables are still written); 2 usage (the front-end's).
 #include <fnmatch.h>
 #include <unistd.h>
 
-#include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -19,16 +19,16 @@
 #include <thread>
 
 #include "cases.hpp"
-#include "commands.hpp"
 #include "parallel.hpp"
 #include "plots.hpp"
+#include "pneuma/core/progress.hpp"
 #include "report.hpp"
+#include "reproduce.hpp"
 #include "sweep.hpp"
 
-namespace po = boost::program_options;
 namespace fs = std::filesystem;
 
-namespace pneuma::cli {
+namespace pneuma::reproduce {
 
 namespace {
 
@@ -36,8 +36,6 @@ std::string default_configs() {
   if (fs::is_directory("configs/paper")) return "configs/paper";
   return std::string(PNEUMA_SOURCE_DIR) + "/configs/paper";
 }
-
-using reproduce::parallel_for;
 
 // DIR, DIR/data, DIR/plots; false (and the reason on stderr) when they cannot be made.
 bool make_output_folders(const std::string& out) {
@@ -55,7 +53,7 @@ int run_sweep(const std::string& out, const std::string& configs, const std::str
     if (fnmatch(only.c_str(), c.name.c_str(), 0) == 0) cases.push_back(c);
   if (cases.empty()) {
     std::cerr << "pneuma reproduce: no sweep case matches '" << only << "'\n";
-    return 2;
+    return 1;
   }
   if (list) {
     for (const auto& c : cases) std::cout << c.name << "\n";
@@ -99,57 +97,27 @@ int run_sweep(const std::string& out, const std::string& configs, const std::str
 
 }  // namespace
 
-int cmd_reproduce(const Args& args) {
-  const char* usage =
-      "usage: pneuma reproduce [--sweep [--outside]] [--out DIR] [--only PATTERN] [--configs DIR] [--jobs N] [--no-plots] "
-      "[--list]";
-  po::options_description o("options");
-  o.add_options()("help,h", "show this help")("out,o", po::value<std::string>()->default_value("reproduction"),
-                                               "output folder (created)")(
-      "only", po::value<std::string>()->default_value("*"), "glob over case names, e.g. 'fig1[01]_*' or '*_servo_*'")(
-      "configs", po::value<std::string>(), "folder of the case graphs (default: ./configs/paper, else the source tree's)")(
-      "jobs,j", po::value<unsigned>()->default_value(0), "threads (0: one per core)")(
-      "no-plots", "do not run gnuplot (data and scripts are still written)")("list", "print the case names and exit")(
-      "sweep", "beyond the paper: the working HA against conventional over the environment family on the ideal "
-               "servo; prints the table, writes DIR/SWEEP.md, DIR/sweep.csv and DIR/sweep.png")(
-      "outside", "with --sweep: the 80 cases outside the family instead (stiffer contacts, a lighter surface, a "
-                 "compliant servo, a faster surface)");
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(args).options(o).run(), vm);
-    po::notify(vm);
-  } catch (const po::error& e) {
-    std::cerr << "pneuma reproduce: " << e.what() << "\n" << usage << "\n" << o;
-    return 2;
+int run(const Options& opt) {
+  const std::string out = opt.out;
+  const std::string configs = !opt.configs.empty() ? opt.configs : default_configs();
+  if (opt.sweep) {
+    unsigned jobs = opt.jobs;
+    if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+    return run_sweep(out, configs, opt.only, jobs, isatty(STDERR_FILENO) != 0, opt.plots, opt.list, opt.outside);
   }
-  if (vm.count("help")) {
-    std::cout << usage << "\n\nRuns the paper's cases (configs/paper/, one graph per case named\n"
-              << "figNN_PLANT[_OBJECT]_CONTROLLER), writes DIR/metrics.csv, DIR/REPORT.md, DIR/data/ and,\n"
-              << "with gnuplot (Debian: gnuplot-nox), DIR/FIG_PLANT.png and .svg per figure.\n"
-              << "Exit 1 when a case fails to load, or when gnuplot is missing or fails without --no-plots.\n"
-              << "--sweep runs the 440 cases of the family instead (sweep.hpp: linear and eq. 27, fixed and moving,\n"
-              << "F_r 0-10 N, K3 5-30 N/mm^3, modulation 0-1 at pi/20-pi/5 rad/s, 1st- and 2nd-order servo).\n\n"
-              << o;
-    return 0;
-  }
-  const std::string out = vm["out"].as<std::string>();
-  const std::string configs = vm.count("configs") ? vm["configs"].as<std::string>() : default_configs();
-  unsigned jobs = vm["jobs"].as<unsigned>();
-  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  const bool bar = isatty(STDERR_FILENO) != 0;
-  if (vm.count("sweep"))
-    return run_sweep(out, configs, vm["only"].as<std::string>(), jobs, bar, !vm.count("no-plots"), vm.count("list"),
-                     vm.count("outside"));
-  const auto ids = reproduce::discover_cases(configs, vm["only"].as<std::string>());
+  const auto ids = reproduce::discover_cases(configs, opt.only);
   if (ids.empty()) {
-    std::cerr << "pneuma reproduce: no case in '" << configs << "' matches '" << vm["only"].as<std::string>() << "'\n";
-    return 2;
+    std::cerr << "pneuma reproduce: no case in '" << configs << "' matches '" << opt.only << "'\n";
+    return 1;
   }
-  if (vm.count("list")) {
+  if (opt.list) {
     for (const auto& id : ids) std::cout << id.name << "\n";
     return 0;
   }
   if (!make_output_folders(out)) return 1;
+  unsigned jobs = opt.jobs;
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  const bool bar = isatty(STDERR_FILENO) != 0;
   const auto t0 = std::chrono::steady_clock::now();
 
   std::vector<reproduce::CaseRun> runs(ids.size());
@@ -176,7 +144,7 @@ int cmd_reproduce(const Args& args) {
   for (const auto& [g, f] : figs) scripts.push_back(reproduce::write_figure_script(out, f));
   bool plotted = false;
   std::string plot_note;
-  if (vm.count("no-plots")) {
+  if (!opt.plots) {
     plot_note = "figures not drawn (--no-plots); scripts in plots/";
   } else if (!reproduce::have_gnuplot()) {
     plot_note = "gnuplot not found: figures not drawn (install it: apt-get install -y --no-install-recommends gnuplot-nox; "
@@ -196,7 +164,7 @@ int cmd_reproduce(const Args& args) {
     plotted = true;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  reproduce::ReportInfo info{configs, vm["only"].as<std::string>(), jobs, wall, plotted, plot_note};
+  reproduce::ReportInfo info{configs, opt.only, jobs, wall, plotted, plot_note};
   reproduce::write_metrics_csv(out + "/metrics.csv", runs);
   reproduce::write_report(out + "/REPORT.md", runs, figs, info);
   std::fprintf(stderr, "%zu cases, %zu figures in %.1f s on %u threads: %s/REPORT.md, %s/metrics.csv\n", runs.size(),
@@ -204,4 +172,4 @@ int cmd_reproduce(const Args& args) {
   return rc;
 }
 
-}  // namespace pneuma::cli
+}  // namespace pneuma::reproduce
