@@ -75,6 +75,13 @@ void ControlServer::start(EventLog* events) {
 
 void ControlServer::stop() {
   if (!thread_.joinable()) return;
+  // The stepping thread has ended: a batch it took and warmed but never reached a
+  // boundary for goes back to "queued", so that the server answers "the run ended
+  // before the swap was made" instead of waiting for a commit that cannot come.
+  if (ready_ != nullptr) {
+    ready_->claim.store(0, std::memory_order_release);
+    ready_ = nullptr;
+  }
   const char c = 'x';
   [[maybe_unused]] auto n = ::write(wake_[1], &c, 1);
   thread_.join();

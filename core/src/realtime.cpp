@@ -129,6 +129,7 @@ void run_paced(Graph& g, const RunOptions& o, TickRunner& tr, RunResult& r) {
           if (group_ns[gi] >= 0) st.groups[gi].exec.record(group_ns[gi]);
       }
       if (!go_on) break;
+      if (o.control) o.control->after_tick();  // a pending swap is warmed in the slack
       st.tick.record(done - wake);
       ++st.executed;
       ++n;

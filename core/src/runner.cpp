@@ -179,6 +179,7 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
         o.control->ticks.store(n, std::memory_order_relaxed);
       }
       if (!tr.run_one(n)) break;
+      if (o.control) o.control->after_tick();
       // after one second of wall time, so that short runs print nothing
       if (o.progress && (n & 1023) == 1023 && std::chrono::duration<double>(clock::now() - t0).count() > 1.0) {
         draw();

@@ -318,4 +318,20 @@ void Graph::retire(std::unique_ptr<SwapPlan> plan) {
   }
 }
 
+void warm_swap(const SwapPlan& plan) noexcept {
+  double sink = 0;
+  for (const auto& [dst, src] : plan.copies) {
+    for (const double v : src) sink += v;
+    for (const double v : dst) sink += v;
+  }
+  const BlockInstance& in = plan.incoming;
+  if (in.block)
+    for (const auto& e : std::as_const(*in.block).state_entries())
+      for (const double v : e.values) sink += v;
+  for (const auto& p : in.inputs) sink += static_cast<double>(p.name.size()) + (p.bound != nullptr ? 1.0 : 0.0);
+  for (const auto& p : in.outputs) sink += static_cast<double>(p.name.size() + p.slot);
+  // keeps the reads: the compiler may not drop a value that leaves through an asm operand
+  asm volatile("" : : "x"(sink));
+}
+
 }  // namespace pneuma

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "graph_fixture.hpp"
+#include "alloc_counter.hpp"
 #include "pneuma/core/swap.hpp"
 
 namespace fs = std::filesystem;
@@ -183,3 +184,55 @@ TEST(Swap, RefusedDuringASafetyTrip) {
 }
 
 }  // namespace
+
+namespace {
+
+std::unique_ptr<pneuma::Graph> servo_in_contact() {
+  auto g = pneuma::Graph::from_file(std::string(PNEUMA_SOURCE_DIR) + "/configs/control/servo_conventional.yaml",
+                                    pneuma::testing::test_options());
+  g->activate();
+  for (int i = 0; i < 1500; ++i) g->tick();
+  return g;
+}
+
+}  // namespace
+
+// What the stepping thread does with a live swap: warm the plan in the slack after a tick
+// (ControlServer::after_tick), commit at the boundary, tick. None of it allocates, and the
+// warming changes nothing: the log is the same to the bit with and without it.
+TEST(Swap, WarmCommitAndTickAllocateNothingAndWarmingChangesNothing) {
+  auto warmed = servo_in_contact();
+  auto plain = servo_in_contact();
+  YNode none;
+  none.type = YNode::Type::map;
+  Diagnostics d;
+  auto pw = warmed->prepare_swap("imp", "impedance.hammerstein", none, "", {}, d);
+  auto pp = plain->prepare_swap("imp", "impedance.hammerstein", none, "", {}, d);
+  ASSERT_TRUE(pw && pp) << d.str();
+  ASSERT_FALSE(pw->copies.empty() && pw->incoming.block->state_entries().empty());
+  pneuma::testing::count_allocations(true);
+  warm_swap(*pw);
+  ASSERT_TRUE(warmed->commit_swap(*pw));
+  warmed->tick();
+  pneuma::testing::count_allocations(false);
+  EXPECT_EQ(pneuma::testing::allocations(), 0);
+  ASSERT_TRUE(plain->commit_swap(*pp));
+  plain->tick();
+  for (int i = 0; i < 500; ++i) {
+    warmed->tick();
+    plain->tick();
+  }
+  const auto& bw = warmed->blocks();
+  const auto& bp = plain->blocks();
+  ASSERT_EQ(bw.size(), bp.size());
+  for (std::size_t b = 0; b < bw.size(); ++b)
+    for (const auto& e : bw[b].block->state_entries())
+      EXPECT_EQ(std::vector<double>(e.values.begin(), e.values.end()),
+                [&] {
+                  const auto v = bp[b].block->state(e.name);
+                  return std::vector<double>(v.begin(), v.end());
+                }())
+          << bw[b].name << "." << e.name;
+  warmed->retire(std::move(pw));
+  plain->retire(std::move(pp));
+}

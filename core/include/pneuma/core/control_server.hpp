@@ -58,13 +58,24 @@ class ControlServer {
   /// `events` too when given (as they are committed).
   void start(EventLog* events = nullptr);
   void stop();
-  /// Stepping thread, between two ticks: commits a pending batch of swaps unless the
-  /// server has given up on it. No allocation, no lock, no wait.
-  void on_tick_boundary() noexcept {
+  /// Stepping thread, after a tick and before it waits for the next: takes a pending batch
+  /// and warms its plans (warm_swap) in the slack, so that the boundary only commits.
+  /// No allocation, no lock, no wait.
+  void after_tick() noexcept {
+    if (ready_ != nullptr) return;
     Batch* b = nullptr;
     if (!to_rt_.try_pop(b)) return;
-    int expected = 0;
-    if (b->claim.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) commit(*b);
+    if (!take(*b)) return;
+    warm(*b);
+    ready_ = b;
+  }
+  /// Stepping thread, between two ticks: commits the batch after_tick() warmed, or a
+  /// pending one, unless the server has given up on it. No allocation, no lock, no wait.
+  void on_tick_boundary() noexcept {
+    Batch* b = ready_;
+    ready_ = nullptr;
+    if (b == nullptr && (!to_rt_.try_pop(b) || !take(*b))) return;
+    commit(*b);
   }
   /// Published by the stepping thread for `status`.
   std::atomic<std::int64_t> ticks{0}, overruns{0}, skipped{0}, last_wake_ns{0}, max_wake_ns{0};
@@ -99,6 +110,12 @@ class ControlServer {
   void start_swaps(Client& c, const char* kind, std::vector<Change> changes);
   void poll_swap(bool stopping);
   void commit(Batch& b) noexcept;
+  void warm(const Batch& b) noexcept;
+  /// Claims a queued batch for the stepping thread; false when the server gave up on it.
+  static bool take(Batch& b) noexcept {
+    int expected = 0;
+    return b.claim.compare_exchange_strong(expected, 1, std::memory_order_acq_rel);
+  }
 
   Graph& g_;
   std::string path_;
@@ -110,6 +127,7 @@ class ControlServer {
   std::unique_ptr<InFlight> in_flight_;  // one request at a time: commits never overlap
   std::vector<std::unique_ptr<InFlight>> abandoned_;  // given up on while queued; freed after the run
   SpscQueue<Batch*> to_rt_{4};
+  Batch* ready_ = nullptr;  // claimed and warmed by after_tick(), committed at the next boundary (stepping thread only)
   EventLog* log_ = nullptr;
   mutable std::mutex events_mutex_;  // server thread vs the caller of events(); never the stepping thread
   std::vector<Event> events_;
