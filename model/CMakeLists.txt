@@ -1,6 +1,15 @@
-# The domain model shared by the plant and the controllers' feedforward: pneumatic-muscle
-# statics (Tondu–Lopez), eq. 22 geometry, ISO 6358 valve flow, chamber pressure.
-# Header-only, no framework dependency.
+# The domain model, one copy for the plant, the controllers and identification.
+# pneuma_model (header-only, no framework dependency): pneumatic-muscle statics
+# (Tondu–Lopez), eq. 22 geometry, ISO 6358 valve flow, chamber pressure, antagonist
+# statics, the environment's force law (eq. 2, 27).
 add_library(pneuma_model INTERFACE)
 target_include_directories(pneuma_model INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pneuma_model INTERFACE Eigen3::Eigen)
+
+# pneuma_model_hammerstein: the impedance models' linear element (exact ZOH, Van Loan
+# sensitivities) and the Hammerstein model (static map, regressor, Γ of eq. 26, simulation
+# with forward sensitivities): plugins/impedance steps it, identification/ fits it.
+# A .cpp because of Eigen's matrix exponential (unsupported/Eigen/MatrixFunctions).
+add_library(pneuma_model_hammerstein STATIC src/linear_element.cpp src/hammerstein.cpp)
+target_link_libraries(pneuma_model_hammerstein PUBLIC pneuma_model)
+pneuma_plugin_visibility(pneuma_model_hammerstein)

@@ -2,6 +2,7 @@
 #include "pneuma/ident/environment_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "pneuma/ident/filters.hpp"
+#include "pneuma/model/environment_law.hpp"
 #include "solve.hpp"
 
 namespace pneuma::ident {
@@ -45,13 +47,10 @@ double EnvEval::force(const double* p, double t, double x, double v, double a) c
   double w;
   knot_weights(knot_t, t, j, w);
   const double k_main = n == 1 ? p[0] : (1.0 - w) * p[j] + w * p[j + 1];
-  const double k_other = p[n], c = p[n + 1], m = p[n + 2], xe = p[n + 3];
-  const double d = x - xe;
-  if (unilateral && d <= 0.0) return 0.0;
-  const double kl = model == EnvModel::linear ? k_main : k_other;
-  const double kc = model == EnvModel::linear ? k_other : k_main;
-  const double f = kl * d + kc * d * d * d + c * v + m * a;
-  return unilateral ? std::max(0.0, f) : f;
+  const double k_other = p[n], d = x - p[n + 3];
+  const bool lin = model == EnvModel::linear;
+  const pneuma::model::EnvironmentLaw law{lin ? k_main : k_other, lin ? k_other : k_main, p[n + 1], p[n + 2]};
+  return unilateral ? law.contact_force(d, v, a) : law.force(d, v, a);
 }
 
 namespace {
@@ -75,16 +74,18 @@ class EnvChunk final : public ceres::CostFunction {
       double w;
       knot_weights(m_.knot_t, q.t, j, w);
       const double k_main = nk == 1 ? p[0] : (1.0 - w) * p[j] + w * p[j + 1];
-      const double kl = lin ? k_main : p[nk], kc = lin ? p[nk] : k_main;
+      const model::EnvironmentLaw law{lin ? k_main : p[nk], lin ? p[nk] : k_main, p[nk + 1], p[nk + 2]};
       const double d = q.x - p[nk + 3];
-      const double fm = kl * d + kc * d * d * d + p[nk + 1] * q.v + p[nk + 2] * q.a;
+      const double fm = law.force(d, q.v, q.a);
       const bool active = !m_.unilateral || (d > 0.0 && fm > 0.0);
       res[i] = (active ? fm : 0.0) - q.f;
       if (!jac || !jac[0]) continue;
       double* row = jac[0] + static_cast<std::ptrdiff_t>(i) * np_;
       for (int k = 0; k < np_; ++k) row[k] = 0.0;
       if (!active) continue;
-      const double g_main = lin ? d : d * d * d, g_other = lin ? d * d * d : d;
+      // ∂F/∂[K_lin, K_cub, C_e, M_e] and, through Δx = x − x_e, ∂F/∂x_e = −dF/dΔx.
+      const std::array<double, 4> g = model::EnvironmentLaw::regressor(d, q.v, q.a);
+      const double g_main = lin ? g[0] : g[1], g_other = lin ? g[1] : g[0];
       if (nk == 1) {
         row[0] = g_main;
       } else {
@@ -92,9 +93,9 @@ class EnvChunk final : public ceres::CostFunction {
         row[j + 1] = w * g_main;
       }
       row[nk] = g_other;
-      row[nk + 1] = q.v;
-      row[nk + 2] = q.a;
-      row[nk + 3] = -(kl + 3.0 * kc * d * d);
+      row[nk + 1] = g[2];
+      row[nk + 2] = g[3];
+      row[nk + 3] = -law.local_stiffness(d);
       for (int k = 0; k < np_; ++k) row[k] *= scale_[k];
     }
     return true;
@@ -154,7 +155,7 @@ Guess initial_guess(const std::vector<std::vector<Sample>>& est, const std::vect
         out += s->f * s->f;
         continue;
       }
-      const double reg[4] = {d, d * d * d, s->v, s->a};
+      const std::array<double, 4> reg = model::EnvironmentLaw::regressor(d, s->v, s->a);
       double f = s->f;
       Eigen::Vector4d r;
       for (int k = 0; k < 4; ++k) {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Dense>
 
-#include "hammerstein_sim.hpp"
+#include "pneuma/model/hammerstein.hpp"
 #include "solve.hpp"
 
 namespace pneuma::ident {
@@ -36,10 +36,14 @@ class Segment final : public ceres::CostFunction {
     for (int i = 0; i < 2; ++i) z0[i] = p[2][i] * sz_[i];
     if (!(lin[0] > 0.0) || !(lin[1] >= 0.0) || !(lin[2] >= 0.0)) return false;
     const bool want = jac != nullptr;
-    const detail::Zoh d = detail::discretise(lin[0], lin[1], lin[2], dt_, want);
-    double z_end[2], s_end[18];
-    detail::simulate_segment(d, alpha, u_, n_, z0, sim_.data(), want ? sens_.data() : nullptr, z_end,
-                             want ? s_end : nullptr);
+    // The model the controller steps (pneuma/model/hammerstein.hpp), with its sensitivities.
+    const model::LinearElement element({.m = lin[0], .c = lin[1], .k = lin[2]}, dt_);
+    model::ElementSensitivity ds;
+    if (want) ds = element.sensitivity();
+    double z_end[2], s_end[2 * model::kSensitivities];
+    model::simulate(element, model::Vector4(alpha[0], alpha[1], alpha[2], alpha[3]), {u_, static_cast<std::size_t>(n_)},
+                    Eigen::Vector2d(z0[0], z0[1]), sim_.data(), want ? &ds : nullptr, want ? sens_.data() : nullptr,
+                    z_end, want ? s_end : nullptr);
     for (int k = 0; k < n_; ++k) res[k] = sim_[k] - y_[k];
     const double wr[2] = {w_ * 10.0 * dt_, w_};
     if (next_) {
@@ -87,7 +91,7 @@ struct Part {
 
 /// Equation error: y(k+2) = a1 y(k+1) + a2 y(k) + b1·Ũ(k+1) + b2·Ũ(k), then the
 /// continuous element from the poles and the gains under the chosen normalisation.
-bool arx_guess(const std::vector<Part>& parts, Normalisation norm, HammersteinModel& h) {
+bool arx_guess(const std::vector<Part>& parts, Normalisation norm, model::HammersteinParams& h) {
   std::size_t rows = 0;
   for (const auto& p : parts) rows += p.split > 2 ? p.split - 2 : 0;
   if (rows < 20) return false;
@@ -97,7 +101,7 @@ bool arx_guess(const std::vector<Part>& parts, Normalisation norm, HammersteinMo
   for (const auto& p : parts)
     for (std::size_t k = 0; k + 2 < p.split; ++k, ++r) {
       const double f1 = p.u[k + 1], f0 = p.u[k];
-      a.row(r) << p.y[k + 1], p.y[k], f1 * f1 * f1, f1 * f1, f1, 1.0, f0 * f0 * f0, f0 * f0, f0, 1.0;
+      a.row(r) << p.y[k + 1], p.y[k], model::regressor(f1).transpose(), model::regressor(f0).transpose();
       b[r] = p.y[k + 2];
     }
   Eigen::VectorXd col = a.colwise().norm().transpose();
@@ -112,16 +116,17 @@ bool arx_guess(const std::vector<Part>& parts, Normalisation norm, HammersteinMo
   double g[4];
   for (int j = 0; j < 4; ++j) g[j] = (th[2 + j] + th[6 + j]) / (1.0 - a1 - a2);  // α_j / K'
   if (!(c_m > 0.0) || !(k_m > 0.0) || !(g[2] > 0.0)) return false;
+  model::ElementParams& e = h.element;
   if (norm == Normalisation::alpha2) {
-    h.k = 1.0 / g[2];
-    h.m = h.k / k_m;
+    e.k = 1.0 / g[2];
+    e.m = e.k / k_m;
   } else {
-    h.m = 1.0;
-    h.k = k_m;
+    e.m = 1.0;
+    e.k = k_m;
   }
-  h.c = c_m * h.m;
-  for (int j = 0; j < 4; ++j) h.alpha[j] = g[j] * h.k;
-  return std::isfinite(h.m) && std::isfinite(h.c) && std::isfinite(h.k);
+  e.c = c_m * e.m;
+  for (int j = 0; j < 4; ++j) h.alpha[j] = g[j] * e.k;
+  return std::isfinite(e.m) && std::isfinite(e.c) && std::isfinite(e.k);
 }
 
 }  // namespace
@@ -166,17 +171,17 @@ FitResult fit_hammerstein(const std::vector<Experiment>& data, const Hammerstein
     throw InputError("too little data to identify the Hammerstein model: " + std::to_string(n_all) +
                      " estimation samples, at least " + std::to_string(need) + " are needed (50 per parameter)");
 
-  HammersteinModel h;
+  model::HammersteinParams h;
   const bool arx_ok = arx_guess(parts, o.normalisation, h);
   FitResult r;
   if (!arx_ok) {
     r.warnings.push_back("the equation-error initial guess failed (unstable or non-physical); started from "
                          "α = [0, 0, 1, 0], M' = C' = K' = 1 unless given");
-    h = HammersteinModel{};
+    h = model::HammersteinParams{};
   }
-  r.extra.emplace_back("arx_M", h.m);
-  r.extra.emplace_back("arx_C", h.c);
-  r.extra.emplace_back("arx_K", h.k);
+  r.extra.emplace_back("arx_M", h.element.m);
+  r.extra.emplace_back("arx_C", h.element.c);
+  r.extra.emplace_back("arx_K", h.element.k);
   const double n_d = static_cast<double>(n_all);
   const double rms_f = std::sqrt(su[2] / n_d) + 1e-12;
   detail::Block alpha, lin;
@@ -185,9 +190,9 @@ FitResult fit_hammerstein(const std::vector<Experiment>& data, const Hammerstein
     const double s = rms_f / (std::sqrt(su[j] / n_d) + 1e-12);
     alpha.add(kNames[j], h.alpha[j], s, j == 3 ? "N" : j == 2 ? "" : j == 1 ? "1/N" : "1/N^2");
   }
-  lin.add("M", h.m, h.m, "N*s^2/" + lu);
-  lin.add("C", h.c, h.c, "N*s/" + lu);
-  lin.add("K", h.k, h.k, "N/" + lu);
+  lin.add("M", h.element.m, h.element.m, "N*s^2/" + lu);
+  lin.add("C", h.element.c, h.element.c, "N*s/" + lu);
+  lin.add("K", h.element.k, h.element.k, "N/" + lu);
   for (int i = 0; i < 3; ++i) lin.lower[i] = 1e-12 * lin.value[i];
   if (o.normalisation == Normalisation::alpha2) {
     alpha.value[2] = 1.0;
@@ -258,17 +263,20 @@ FitResult fit_hammerstein(const std::vector<Experiment>& data, const Hammerstein
   detail::solve_and_report(problem, blocks, o.control, n_data, segs.size() > 3, r);
   r.extra.emplace_back("segments", static_cast<double>(segs.size()));
 
-  HammersteinModel fit;
+  model::HammersteinParams fit;
   for (int j = 0; j < 4; ++j) fit.alpha[j] = alpha.value[j];
-  fit.m = lin.value[0];
-  fit.c = lin.value[1];
-  fit.k = lin.value[2];
+  fit.element = {.m = lin.value[0], .c = lin.value[1], .k = lin.value[2]};
+  // A fixed C' or K' < 0 (or a failed solve) leaves an element nobody can build: no trace.
+  const bool physical = fit.element.m > 0.0 && fit.element.c >= 0.0 && fit.element.k >= 0.0;
+  if (!physical)
+    r.warnings.push_back("the fitted element is not physical (M' > 0, C', K' >= 0 are needed): it is not simulated");
   // Free-run simulation over each whole record from its first segment's initial state.
   std::vector<double> ye, me, yv, mv, res;
   for (std::size_t e = 0; e < parts.size(); ++e) {
     const Part& p = parts[e];
     const auto& z = z0s[first_seg[e]]->value;
-    const std::vector<double> sim = simulate_hammerstein(fit, p.u, p.dt, z[0], z[1]);
+    const std::vector<double> sim = physical ? model::simulate_hammerstein(fit, p.u, p.dt, z[0], z[1])
+                                             : std::vector<double>(p.u.size(), std::nan(""));
     Trace tr{p.file, p.t, p.y, sim, p.split};
     for (std::size_t k = 0; k < sim.size(); ++k) {
       (k < p.split ? ye : yv).push_back(p.y[k]);
@@ -286,7 +294,7 @@ FitResult fit_hammerstein(const std::vector<Experiment>& data, const Hammerstein
     }
   for (int i = 0; i <= 100; ++i) {
     const double f = fmin + (fmax - fmin) * i / 100.0;
-    r.static_curve.emplace_back(f, ((fit.alpha[0] * f + fit.alpha[1]) * f + fit.alpha[2]) * f + fit.alpha[3]);
+    r.static_curve.emplace_back(f, model::static_map(fit.alpha, f));
   }
   r.static_x = "F_e [N]";
   r.static_y = "V_e [N]";

@@ -15,7 +15,7 @@ Vector4 working_step(const Vector4& alpha, const Vector4& alpha0, const WorkingL
                      double dz, bool touching, double period_s) noexcept {
   Vector4 g = -law.leak * (alpha - alpha0);
   if (touching) {
-    const Vector4 u = regressor(e.total);
+    const Vector4 u = model::regressor(e.total);
     const double w = e.total / law.band_n;
     Vector4 grad = u * (dead_zone(e.total, dz) / (1.0 + u.squaredNorm()));
     grad[3] /= 1.0 + w * w;  // integral separation on the bias only: it is what winds up

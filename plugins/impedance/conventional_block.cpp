@@ -35,7 +35,7 @@ class ConventionalBlock final : public Block {
     const double m = c.real("M_d", {.def = 0.0, .unit = "N*s^2/m", .min = 0.0, .doc = "desired inertia"});
     ports_.declare(c);
     try {
-      model_ = ConventionalImpedance(s, m, d, k, c.period_s());
+      model_ = ConventionalImpedance(s, {.m = m, .c = d, .k = k}, c.period_s());
     } catch (const std::invalid_argument& e) {
       c.error(e.what());
     }

@@ -2,9 +2,9 @@
 
 namespace pneuma::impedance {
 
-ConventionalImpedance::ConventionalImpedance(const ImpedanceSettings& s, double m_d, double c_d,
-                                             double k_d, double period_s)
-    : s_(s), element_(m_d / s.length_scale, c_d / s.length_scale, k_d / s.length_scale, period_s) {}
+ConventionalImpedance::ConventionalImpedance(const ImpedanceSettings& s, const model::ElementParams& si,
+                                             double period_s)
+    : s_(s), element_(si.in_length_unit(s.length_scale), period_s) {}
 
 StepResult ConventionalImpedance::step(double x_p, double x, double force, double force_ref,
                                        bool contact) noexcept {

@@ -107,7 +107,6 @@ class HammersteinBlock final : public Block {
                                      .doc = "paper: diag Γ = [γ1, γ2, γ3, γ4] (gamma_rule: values)"});
     const double gs = c.real("gamma_scale", {.def = 1.0, .min = 0.0, .doc = "Γ (paper) or rates (working) multiplier; 0: off"});
     s.law = read_working_law(c);
-    s.law.rates *= gs;
     s.outside = c.choice("outside", {.def = "reset", .choices = {"reset", "freeze"},
                                      .doc = "working: α2…α4 outside contact (α1 always restarts)"}) == "freeze"
                     ? OutsideContact::freeze
@@ -122,8 +121,10 @@ class HammersteinBlock final : public Block {
     c.output("alpha", alpha_, {.size = 4, .doc = "static element [α4, α3, α2, α1]"});
     c.output("force_noise", noise_, {.unit = "N", .doc = "working: online std of the force noise σ̂"});
     try {
-      s.gamma = gs * (values ? vec4(g) : HammersteinImpedance::gamma_for(m, d, k, s.base.length_scale));
-      model_ = HammersteinImpedance(s, m, d, k, c.period_s());
+      s.gamma_rule = values ? GammaRule::values : GammaRule::eq26;
+      s.gamma_values = vec4(g);
+      s.gamma_scale = gs;
+      model_ = HammersteinImpedance(s, {.m = m, .c = d, .k = k}, c.period_s());
     } catch (const std::invalid_argument& e) {
       c.error(e.what());
     }

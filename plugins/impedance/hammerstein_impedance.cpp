@@ -6,20 +6,14 @@
 
 namespace pneuma::impedance {
 
-Vector4 HammersteinImpedance::gamma_for(double m, double c, double k, double length_scale) {
-  return gamma_eq26(k / length_scale, c / length_scale, m / length_scale);
-}
-
-HammersteinImpedance::HammersteinImpedance(const HammersteinSettings& s, double m, double c,
-                                           double k, double period_s)
+HammersteinImpedance::HammersteinImpedance(const HammersteinSettings& s, const model::ElementParams& si,
+                                           double period_s)
     : s_(s), period_s_(period_s) {
-  if (!(m > 0.0 && c > 0.0 && k > 0.0))
+  if (!(si.m > 0.0 && si.c > 0.0 && si.k > 0.0))
     throw std::invalid_argument("the Hammerstein linear element needs K_d, C_d, M_d > 0 (eq. 8, 15)");
-  const double ls = s.base.length_scale;
-  m_ = m / ls;
-  c_ = c / ls;
-  k_ = k / ls;
-  element_ = LinearElement(m_, c_, k_, period_s);
+  element_ = model::LinearElement(si.in_length_unit(s.base.length_scale), period_s);
+  gamma_ = s.gamma_scale * (s.gamma_rule == GammaRule::values ? s.gamma_values : model::gamma_eq26(element_.params()));
+  s_.law.rates *= s.gamma_scale;
   p_ = solve_lyapunov(element_.a(), Eigen::Matrix2d::Identity());
   alpha_ = s.alpha0;
   split_a_ = -std::expm1(-period_s / s.law.split_s);
@@ -27,7 +21,7 @@ HammersteinImpedance::HammersteinImpedance(const HammersteinSettings& s, double 
 
 void HammersteinImpedance::start_from(double dx_m) noexcept {
   const double d = dx_m * s_.base.length_scale;
-  element_.state() << 0.0, m_ * d;
+  element_.rest_at(d);
   dx_prev_ = d;
 }
 
@@ -45,8 +39,8 @@ StepResult HammersteinImpedance::step(double x_p, double x, double force, double
   r.fe = force - force_ref;
   if (s_.base.mode == Mode::paper) {
     const double dx = element_.output(0.0);  // second order: no feedthrough (eq. 11, D = 0)
-    alpha_ = project_eq21(adapt_eq20(alpha_, s_.gamma, r.fe, dx, dx_prev_, k_, c_, m_, period_s_));
-    element_.advance(static_map(alpha_, r.fe));
+    alpha_ = project_eq21(adapt_eq20(alpha_, gamma_, r.fe, dx, dx_prev_, element_.params(), period_s_));
+    element_.advance(model::static_map(alpha_, r.fe));
     dx_prev_ = dx;
     r.dx = dx / s_.base.length_scale;
     r.x_r = reference(s_.base, contact, x_p, x, r.dx);
@@ -62,7 +56,7 @@ StepResult HammersteinImpedance::step(double x_p, double x, double force, double
     in_contact_ = 1.0;
     const bool touching = force > std::max(s_.law.touch_n, 2.0 * dz);  // else no error to learn from
     alpha_ = project_working(working_step(alpha_, s_.alpha0, s_.law, split_, dz, touching, period_s_), s_.law.bounds);
-    element_.advance(static_map(alpha_, r.fe));
+    element_.advance(model::static_map(alpha_, r.fe));
     dx_prev_ = element_.output(0.0);
     r.dx = dx_prev_ / s_.base.length_scale;
   } else {

@@ -12,8 +12,11 @@
 //                 tick costs 16 % of impact on eq. 27's contact with the second-order servo). Outside contact the element
 //                 restarts from rest, α1 returns to α0's (it holds the surface's motion of
 //                 that contact), α2…α4 are frozen or reset (`outside`).
-// K', C', M' > 0 in SI (N/m, N·s/m, N·s²/m); the law runs in settings.length_scale units,
-// which is what gives the paper's "K' = C' = M' = 1" (mm and N, DESIGN §4.6) its meaning.
+// The model (static map, element, Γ of eq. 26) is pneuma's domain model, the one that
+// identification fits (pneuma/model/hammerstein.hpp). (M', C', K') > 0 arrive in SI
+// (N·s²/m, N·s/m, N/m) and are converted once to settings.length_scale units, which is
+// what gives the paper's "K' = C' = M' = 1" (mm and N, DESIGN §4.6) its meaning; Γ is
+// built here from the converted element (gamma_rule eq26) or taken from gamma_values.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,34 +24,39 @@
 #include "adaptive_law.hpp"
 #include "conventional_impedance.hpp"
 #include "hammerstein_law.hpp"
-#include "linear_element.hpp"
+#include "pneuma/model/hammerstein.hpp"
 #include "reference_law.hpp"
 
 namespace pneuma::impedance {
 
 enum class OutsideContact { freeze, reset };
+enum class GammaRule { eq26, values };
 
 struct HammersteinSettings {
   ImpedanceSettings base;
   Vector4 alpha0 = Vector4(0.0, 0.0, 1.0, 0.0);
-  Vector4 gamma = Vector4::Zero();  ///< diag Γ (γ1 … γ4), internal units (mode paper)
-  WorkingLaw law;                   ///< mode working
+  GammaRule gamma_rule = GammaRule::eq26;    ///< mode paper: Γ of eq. 26, or gamma_values
+  Vector4 gamma_values = Vector4::Ones();    ///< diag Γ (γ1 … γ4), internal units
+  double gamma_scale = 1.0;                  ///< multiplies Γ (paper) and law.rates (working)
+  WorkingLaw law;                            ///< mode working
   OutsideContact outside = OutsideContact::reset;
 };
 
 class HammersteinImpedance {
  public:
   HammersteinImpedance() = default;
-  /// k, c, m in SI; throws std::invalid_argument unless all are > 0.
-  HammersteinImpedance(const HammersteinSettings& s, double m, double c, double k, double period_s);
+  /// (M', C', K') in SI; throws std::invalid_argument unless all are > 0.
+  HammersteinImpedance(const HammersteinSettings& s, const model::ElementParams& si, double period_s);
 
   StepResult step(double x_p, double x, double force, double force_ref, bool contact) noexcept;
   void reset() noexcept;
 
   const Vector4& alpha() const noexcept { return alpha_; }
   Vector4& alpha() noexcept { return alpha_; }
-  const LinearElement& element() const noexcept { return element_; }
-  LinearElement& element() noexcept { return element_; }
+  const model::LinearElement& element() const noexcept { return element_; }
+  model::LinearElement& element() noexcept { return element_; }
+  /// diag Γ in use (mode paper): gamma_scale · (eq. 26 of the element | gamma_values).
+  const Vector4& gamma() const noexcept { return gamma_; }
   const Eigen::Matrix2d& p() const noexcept { return p_; }
   double dx_prev() const noexcept { return dx_prev_; }
   NoiseLevel& noise() noexcept { return noise_; }
@@ -60,14 +68,11 @@ class HammersteinImpedance {
   double& dx_prev() noexcept { return dx_prev_; }
   const HammersteinSettings& settings() const noexcept { return s_; }
 
-  /// Γ of eq. (26) for SI k, c, m expressed in the internal unit `length_scale`.
-  static Vector4 gamma_for(double m, double c, double k, double length_scale);
-
  private:
   HammersteinSettings s_;
-  LinearElement element_;
+  model::LinearElement element_;  ///< (M', C', K') in the internal length unit
+  Vector4 gamma_ = Vector4::Zero();
   Eigen::Matrix2d p_ = Eigen::Matrix2d::Identity();
-  double k_ = 1.0, c_ = 1.0, m_ = 1.0;  ///< internal units
   double period_s_ = 1e-3;
   Vector4 alpha_ = Vector4(0.0, 0.0, 1.0, 0.0);
   double dx_prev_ = 0.0;  ///< Δx'(k−1), internal length unit

@@ -5,14 +5,11 @@
 
 namespace pneuma::impedance {
 
-Vector4 gamma_eq26(double k, double c, double m) {
-  return Vector4(1.0 / (k + c + m), 1.0 / (k + c), 1.0 / c, 1.0 / k);
-}
-
-Vector4 adapt_eq20(const Vector4& alpha_prev, const Vector4& gamma, double fe, double dx,
-                   double dx_prev, double k, double c, double m, double period_s) noexcept {
+Vector4 adapt_eq20(const Vector4& alpha_prev, const Vector4& gamma, double fe, double dx, double dx_prev,
+                   const model::ElementParams& e, double period_s) noexcept {
+  const double m = e.m, c = e.c, k = e.k;
   const double s = m * m * (k + m) * (dx - dx_prev) / (2 * c * k * period_s) + m * m * dx / (2 * k);
-  return alpha_prev - period_s * gamma.cwiseProduct(regressor(fe)) * s;
+  return alpha_prev - period_s * gamma.cwiseProduct(model::regressor(fe)) * s;
 }
 
 Vector4 project_eq21(const Vector4& a) noexcept {

@@ -1,8 +1,6 @@
-// The Hammerstein impedance model's static element and adaptive law (eq. 8–21, 26).
-//
-// Static element (eq. 8, 12): V_e = Ũ α, Ũ = [F_e³, F_e², F_e, 1], α = [α4, α3, α2, α1]
-// (DESIGN.md §4.4: this order throughout, so α0 = [0, 0, 1, 0] is α2 = 1).
-// Γ of eq. (26): diag(1/(K'+C'+M'), 1/(K'+C'), 1/C', 1/K') ↔ (γ1 … γ4) ↔ (α4 … α1).
+// The Hammerstein adaptive law as printed (eq. 17–21). The model it adapts — the static
+// map V_e = Ũ α (eq. 8, 12), the linear element and Γ of eq. (26) — is pneuma's domain
+// model (model/include/pneuma/model/hammerstein.hpp), shared with identification.
 //
 // Adaptive law, continuous (eq. 17): α̇ = −Γ Ũᵀ Bᵀ P x_st, Bᵀ P x_st = P11 x1 + P12 x2.
 //   paper   (eq. 20 exactly): α(k) = α(k−1) − T Γ Ũᵀ s,
@@ -15,22 +13,15 @@
 
 #include <Eigen/Core>
 
+#include "pneuma/model/hammerstein.hpp"
+
 namespace pneuma::impedance {
 
-using Vector4 = Eigen::Matrix<double, 4, 1>;
+using Vector4 = model::Vector4;
 
-/// Ũ = [F_e³, F_e², F_e, 1] (eq. 12).
-inline Vector4 regressor(double fe) noexcept { return Vector4(fe * fe * fe, fe * fe, fe, 1.0); }
-
-/// V_e = Ũ α (eq. 8).
-inline double static_map(const Vector4& alpha, double fe) noexcept { return regressor(fe).dot(alpha); }
-
-/// Diagonal of Γ from eq. (26).
-Vector4 gamma_eq26(double k, double c, double m);
-
-/// One step of eq. (20) as printed: returns α(k) before projection.
-Vector4 adapt_eq20(const Vector4& alpha_prev, const Vector4& gamma, double fe, double dx,
-                   double dx_prev, double k, double c, double m, double period_s) noexcept;
+/// One step of eq. (20) as printed for the element (M', C', K'): α(k) before projection.
+Vector4 adapt_eq20(const Vector4& alpha_prev, const Vector4& gamma, double fe, double dx, double dx_prev,
+                   const model::ElementParams& e, double period_s) noexcept;
 
 /// Eq. (21) with closed bounds.
 Vector4 project_eq21(const Vector4& alpha) noexcept;

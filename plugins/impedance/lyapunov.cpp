@@ -21,15 +21,17 @@ Eigen::Matrix2d solve_lyapunov(const Eigen::Matrix2d& a, const Eigen::Matrix2d& 
   return out;
 }
 
-Eigen::Matrix2d p_closed_form(double k, double c, double m) {
+Eigen::Matrix2d p_closed_form(const model::ElementParams& e) {
+  const double m = e.m, c = e.c, k = e.k;
   Eigen::Matrix2d p;
   const double p12 = m / (2 * k);
   p << m * (k + m) / (2 * c * k), p12, p12, (k * (m + k) + c * c) / (2 * c * k);
   return p;
 }
 
-Eigen::Matrix2d p_eq15_printed(double k, double c, double m) {
-  Eigen::Matrix2d p = p_closed_form(k, c, m);
+Eigen::Matrix2d p_eq15_printed(const model::ElementParams& e) {
+  const double m = e.m, c = e.c, k = e.k;
+  Eigen::Matrix2d p = p_closed_form(e);
   p(1, 1) = (m + c + k) / (2 * c * k);
   return p;
 }

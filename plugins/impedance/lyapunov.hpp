@@ -10,16 +10,19 @@
 
 #include <Eigen/Core>
 
+#include "pneuma/model/linear_element.hpp"
+
 namespace pneuma::impedance {
 
 /// P with P A + Aᵀ P = −Q. Throws std::invalid_argument when the system is singular
 /// (A has eigenvalues λi + λj = 0, e.g. C' = 0).
 Eigen::Matrix2d solve_lyapunov(const Eigen::Matrix2d& a, const Eigen::Matrix2d& q);
 
-/// Closed form for the A of eq. (11), Q = I (P11, P12 of eq. 15; P22 of DESIGN §4.3).
-Eigen::Matrix2d p_closed_form(double k, double c, double m);
+/// Closed form for the A of eq. (11) of the element (M', C', K'), Q = I (P11, P12 of
+/// eq. 15; P22 of DESIGN §4.3).
+Eigen::Matrix2d p_closed_form(const model::ElementParams& e);
 
 /// Eq. (15) exactly as printed (P22 = (M' + C' + K') / (2 C' K')).
-Eigen::Matrix2d p_eq15_printed(double k, double c, double m);
+Eigen::Matrix2d p_eq15_printed(const model::ElementParams& e);
 
 }  // namespace pneuma::impedance

@@ -147,7 +147,7 @@ TEST(Eq17Working, TracksAMovingSurfaceWhereTheConventionalLawLagsByVKOverG) {
       const double e = std::max(0.0, k * (x - xe)) - fr;
       split.update(e, -std::expm1(-T / law.split_s));
       if (adapt) a = imp::project_working(imp::working_step(a, Vector4(0, 0, 1, 0), law, split, 0.0, true, T), bounds);
-      x += beta * -(imp::static_map(a, e) / kp);
+      x += beta * -(pneuma::model::static_map(a, e) / kp);
       xe += v * T;
     }
     return std::max(0.0, k * (x - xe)) - fr;

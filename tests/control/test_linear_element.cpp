@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "linear_element.hpp"
+#include "pneuma/model/linear_element.hpp"
 
-namespace imp = pneuma::impedance;
+namespace model = pneuma::model;
 
 namespace {
 /// Step response of m y'' + c y' + k y = 1, y(0) = y'(0) = 0.
@@ -22,7 +22,7 @@ double analytic_step(double m, double c, double k, double t) {
 }
 
 void expect_step_matches(double m, double c, double k, double T, int n) {
-  imp::LinearElement e(m, c, k, T);
+  model::LinearElement e({m, c, k}, T);
   double worst = 0;
   for (int i = 0; i <= n; ++i) {
     const double y = e.output(1.0);
@@ -46,7 +46,7 @@ TEST(Eq9, StepResponseOverdampedAndCriticalMatchAnalytic) {
 TEST(Eq9, ExactDiscretisationIsNotForwardEuler) {
   // Forward Euler of eq. (10) gives Δx'(2T) = T²/M' = 1e-6; the exact response is
   // ≈ (2T)²/(2M') = 2e-6.
-  imp::LinearElement e(1, 1, 1, 1e-3);
+  model::LinearElement e({1, 1, 1}, 1e-3);
   e.advance(1.0);
   e.advance(1.0);
   EXPECT_NEAR(e.output(0), analytic_step(1, 1, 1, 2e-3), 1e-15);
@@ -54,19 +54,19 @@ TEST(Eq9, ExactDiscretisationIsNotForwardEuler) {
 }
 TEST(Eq6, FirstOrderElementMatchesAnalytic) {
   // C Δẋ' + K Δx' = 1: Δx'(t) = (1 − e^{−K t / C}) / K.
-  imp::LinearElement e(0, 0.5, 4, 1e-3);
+  model::LinearElement e({0, 0.5, 4}, 1e-3);
   for (int i = 0; i < 2000; ++i) {
     EXPECT_NEAR(e.output(1.0), (1 - std::exp(-4 * i * 1e-3 / 0.5)) / 4, 1e-14);
     e.advance(1.0);
   }
 }
 TEST(Eq6, StaticElementIsFeedthroughFeOverK) {
-  imp::LinearElement e(0, 0, 10000, 1e-3);  // K_d = 10 N/mm, C_d = M_d = 0 (paper §IV)
+  model::LinearElement e({0, 0, 10000}, 1e-3);  // K_d = 10 N/mm, C_d = M_d = 0 (paper §IV)
   EXPECT_DOUBLE_EQ(e.output(3.0), 3e-4);
   e.advance(3.0);
   EXPECT_DOUBLE_EQ(e.output(-1.0), -1e-4);
 }
 TEST(Eq6, RejectsElementWithoutStiffnessOrDamping) {
-  EXPECT_THROW(imp::LinearElement(0, 0, 0, 1e-3), std::invalid_argument);
-  EXPECT_THROW(imp::LinearElement(-1, 1, 1, 1e-3), std::invalid_argument);
+  EXPECT_THROW(model::LinearElement({0, 0, 0}, 1e-3), std::invalid_argument);
+  EXPECT_THROW(model::LinearElement({-1, 1, 1}, 1e-3), std::invalid_argument);
 }

@@ -3,17 +3,15 @@
 
 #include <Eigen/Dense>
 
-#include "linear_element.hpp"
 #include "lyapunov.hpp"
+#include "pneuma/model/linear_element.hpp"
 
 namespace imp = pneuma::impedance;
 
 namespace {
-struct Kcm {
-  double k, c, m;
-};
+using Kcm = pneuma::model::ElementParams;  // (M', C', K')
 // The paper's element (mm, N), the working fast element (DESIGN §4.6), and others.
-const Kcm kCases[] = {{1, 1, 1}, {10, 0.06, 1e-4}, {2, 3, 0.5}, {10000, 60, 0.1}, {0.3, 5, 7}};
+const Kcm kCases[] = {{1, 1, 1}, {1e-4, 0.06, 10}, {0.5, 3, 2}, {0.1, 60, 10000}, {7, 5, 0.3}};
 
 Eigen::Matrix2d a_eq11(const Kcm& p) {
   Eigen::Matrix2d a;
@@ -35,7 +33,7 @@ TEST(Eq14, SolvedPSatisfiesLyapunovEquationTo1e12) {
 }
 
 TEST(Eq14, LinearElementAIsEq11) {
-  const imp::LinearElement e(0.5, 3, 2, 1e-3);
+  const pneuma::model::LinearElement e({.m = 0.5, .c = 3, .k = 2}, 1e-3);
   EXPECT_DOUBLE_EQ(e.a()(0, 0), -6.0);
   EXPECT_DOUBLE_EQ(e.a()(0, 1), -4.0);
   EXPECT_DOUBLE_EQ(e.a()(1, 0), 1.0);
@@ -53,18 +51,18 @@ TEST(Eq15, P11AndP12EqualPrintedFormulas) {
     // DESIGN §4.3's P22 and the closed form agree with the solver.
     const double p22 = (p.k * (p.m + p.k) + p.c * p.c) / (2 * p.c * p.k);
     EXPECT_NEAR(pm(1, 1), p22, 1e-12 * p22);
-    EXPECT_LT((imp::p_closed_form(p.k, p.c, p.m) - pm).cwiseAbs().maxCoeff(), 1e-12 * pm.norm());
+    EXPECT_LT((imp::p_closed_form(p) - pm).cwiseAbs().maxCoeff(), 1e-12 * pm.norm());
   }
 }
 
 TEST(Eq15, PrintedP22SolvesEq14OnlyAtUnitParameters) {
-  const Eigen::Matrix2d unit = imp::p_eq15_printed(1, 1, 1);
+  const Eigen::Matrix2d unit = imp::p_eq15_printed({1, 1, 1});
   EXPECT_DOUBLE_EQ(unit(1, 1), 1.5);  // (1 + 1 + 1) / 2 = (1·2 + 1) / 2
   const Eigen::Matrix2d a1 = a_eq11({1, 1, 1});
   EXPECT_LT((unit * a1 + a1.transpose() * unit + Eigen::Matrix2d::Identity()).norm(), 1e-15);
 
-  const Kcm p{2, 3, 0.5};
-  const Eigen::Matrix2d printed = imp::p_eq15_printed(p.k, p.c, p.m);
+  const Kcm p{.m = 0.5, .c = 3, .k = 2};
+  const Eigen::Matrix2d printed = imp::p_eq15_printed(p);
   const Eigen::Matrix2d a = a_eq11(p);
   const Eigen::Matrix2d residual = printed * a + a.transpose() * printed + Eigen::Matrix2d::Identity();
   // Only the (1,2) and (2,2) entries involve P22: −b P11 − a P12 + P22 ≠ 0.

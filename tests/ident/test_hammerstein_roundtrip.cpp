@@ -103,12 +103,10 @@ TEST(IdentHammerstein, MassNormalisationGivesTheSameModelScaled) {
 
 TEST(IdentHammerstein, SimulatorMatchesTheIndependentIntegrator) {
   const Experiment e = simulate(3000, 3, 0.0, "exact");
-  HammersteinModel h;
+  pneuma::model::HammersteinParams h;
   for (int j = 0; j < 4; ++j) h.alpha[j] = kAlpha[j];
-  h.m = kM;
-  h.c = kC;
-  h.k = kK;
-  const auto y = simulate_hammerstein(h, e.at("u"), e.dt);
+  h.element = {.m = kM, .c = kC, .k = kK};
+  const auto y = pneuma::model::simulate_hammerstein(h, e.at("u"), e.dt);
   double worst = 0.0;
   for (std::size_t k = 0; k < y.size(); ++k) worst = std::max(worst, std::abs(y[k] - 1e3 * e.at("y")[k]));
   EXPECT_LT(worst, 1e-6);  // mm: exact ZOH vs RK4 at 50 µs

@@ -58,8 +58,7 @@ struct HandChain {
   HandChain() {
     imp::HammersteinSettings s;
     s.base.length_scale = 1000;
-    s.gamma = 1e6 * imp::HammersteinImpedance::gamma_for(0.1, 60, 1e4, 1000);
-    ha = imp::HammersteinImpedance(s, 0.1, 60, 1e4, 1e-3);
+    ha = imp::HammersteinImpedance(s, {.m = 0.1, .c = 60, .k = 1e4}, 1e-3);
     for (auto& m : mfac) m = pneuma::mfac::PsaMfac(pneuma::mfac::MfacParams{});
   }
   void tick() {

@@ -54,7 +54,7 @@ const Experiment& cubic_data() {
   return e;
 }
 
-const HammersteinModel kTruth{{0.004, 0.02, 1.0, 0.2}, 1e-4, 0.06, 10.0};
+const pneuma::model::HammersteinParams kTruth{{0.004, 0.02, 1.0, 0.2}, {.m = 1e-4, .c = 0.06, .k = 10.0}};
 
 const Experiment& hammerstein_data() {
   static const Experiment e = [] {
@@ -75,7 +75,7 @@ const Experiment& hammerstein_data() {
       u.push_back(fe);
       x.t.push_back(k * 1e-3);
     }
-    auto y = simulate_hammerstein(kTruth, u, 1e-3);
+    auto y = pneuma::model::simulate_hammerstein(kTruth, u, 1e-3);
     for (double& v : y) v = 1e-3 * (v + noise(rng));
     x.signal["u"] = u;
     x.signal["y"] = y;
@@ -130,14 +130,14 @@ void BM_HammersteinFit(benchmark::State& st) {
   st.counters["samples"] = static_cast<double>(e.size());
   st.counters["iterations"] = r.iterations;
   st.counters["fit_pct"] = r.fit_validation;
-  st.counters["K_rel_err"] = r.param("K").value / kTruth.k - 1.0;
+  st.counters["K_rel_err"] = r.param("K").value / kTruth.element.k - 1.0;
 }
 
 /// Baseline: one simulation of the model over the record (no sensitivities).
 void BM_HammersteinSimPass(benchmark::State& st) {
   const Experiment& e = hammerstein_data();
   for (auto _ : st) {
-    const auto y = simulate_hammerstein(kTruth, e.at("u"), e.dt);
+    const auto y = pneuma::model::simulate_hammerstein(kTruth, e.at("u"), e.dt);
     benchmark::DoNotOptimize(y.back());
   }
 }

@@ -10,6 +10,9 @@ void Environment::configure(const EnvironmentParams& p, double lever_m, double s
   if (p_.geometry == ContactGeometry::plane && p_.normal.norm() > 0.0) p_.normal.normalize();
   lever_m_ = lever_m;
   seed_ = seed;
+  law_ = {.k_linear = p_.k_linear_n_m, .k_cubic = p_.k_cubic_n_m3, .damping = p_.damping_n_s_m, .mass = p_.mass_kg};
+  modulation_ = {.amplitude = p_.k_mod_amplitude, .omega_rad_s = p_.k_mod_omega_rad_s, .phase_rad = p_.k_mod_phase_rad,
+                 .floor = p_.k_floor};
   // Exact Ornstein–Uhlenbeck step: w ← a w + b N(0, 1), stationary std σ.
   (void)substep_s;
   wander_a_ = p_.wander_tau_s > 0.0 ? std::exp(-kWanderDt / p_.wander_tau_s) : 0.0;
@@ -43,10 +46,7 @@ void Environment::set_time(double t_s) {
     wander_ = w_[1] + 0.5 * u * (c1 + u * (c2 + u * c3));
     wander_dot_ = 0.5 * (c1 + u * (2.0 * c2 + 3.0 * u * c3)) / kWanderDt;
   }
-  if (p_.k_mod_amplitude != 0.0) {
-    const double m = 1.0 + p_.k_mod_amplitude * std::sin(p_.k_mod_omega_rad_s * t_s + p_.k_mod_phase_rad);
-    kmul_ = std::max(p_.k_floor, m);
-  }
+  kmul_ = modulation_.factor(t_s);
 
   if (p_.path == EnvPath::fixed) {
     pe_ = p_.position_m;
@@ -102,18 +102,19 @@ ContactResult Environment::eval(const EndEffector& ee, const Vec2& omega, double
   }
   c.penetration_m = std::max(0.0, q);
 
-  const double kl = kmul_ * p_.k_linear_n_m, kc = kmul_ * p_.k_cubic_n_m3;
-  if (p_.mass_kg > 0.0) {
+  const model::EnvironmentLaw law = law_.with_stiffness_factor(kmul_);
+  if (law.mass > 0.0) {
+    // The surface (u, u̇) obeys the law against the penalty contact's force.
     const double g = q - u;
     if (g > 0.0) {
       c.in_contact = true;
       c.force_n = std::max(0.0, p_.contact_stiffness_n_m * g + p_.contact_damping_n_s_m * (qd - v));
     }
     c.du = v;
-    c.dv = (c.force_n - p_.damping_n_s_m * v - (kl * u + kc * u * u * u)) / p_.mass_kg;
+    c.dv = (c.force_n - law.damping * v - law.spring(u)) / law.mass;
   } else if (q > 0.0) {
     c.in_contact = true;
-    c.force_n = std::max(0.0, kl * q + kc * q * q * q + p_.damping_n_s_m * qd);
+    c.force_n = law.contact_force(q, qd, 0.0);
   }
   if (c.force_n == 0.0) return c;
 

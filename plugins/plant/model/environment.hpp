@@ -6,7 +6,8 @@
 //                  exact on the plane of the other axis at 0)
 //   geometry plane q = −(p_ee − p_e(t)) · n       depth past a surface through p_e with
 //                  outward normal n (n = (−1, 0, 0): DESIGN's "X component" reading)
-// The environment law (Δx = q when massless, the deflection u of its surface otherwise):
+// The environment law is pneuma's domain model (pneuma/model/environment_law.hpp, the one
+// identification fits), with Δx = q when massless, the deflection u of its surface otherwise:
 //   F = M_e Δẍ + C_e Δẋ + K(t) (K_lin Δx + K_cub Δx³)                  (eq. 2 / eq. 27)
 //   K(t) = max(floor, 1 + a sin(ω_k t + φ_k))  (eq. 27: K_e = 15 sin(πt/10) + 15 N/mm³ is
 //   K_cub = 15 N/mm³ with a = 1, ω_k = π/10, clipped at floor > 0, DESIGN §4.9)
@@ -26,8 +27,9 @@
 #include <span>
 #include <string_view>
 
-#include "pneuma/random.hpp"
 #include "plant/model/pneumatics.hpp"
+#include "pneuma/model/environment_law.hpp"
+#include "pneuma/random.hpp"
 
 namespace pneuma::plant {
 
@@ -96,6 +98,8 @@ class Environment {
  private:
   EnvironmentParams p_;
   double lever_m_ = 0.1;
+  model::EnvironmentLaw law_;
+  model::StiffnessModulation modulation_;
   double kmul_ = 1.0;
   Vec3 pe_{0, 0, 0}, pe_dot_{0, 0, 0};
   double theta_e_ = 0, theta_e_dot_ = 0;
