@@ -24,8 +24,13 @@ using Vector4 = Eigen::Matrix<double, 4, 1>;
 /// Ũ = [F_e³, F_e², F_e, 1] (eq. 12).
 inline Vector4 regressor(double fe) noexcept { return Vector4(fe * fe * fe, fe * fe, fe, 1.0); }
 
-/// V_e = Ũ α (eq. 8).
-inline double static_map(const Vector4& alpha, double fe) noexcept { return regressor(fe).dot(alpha); }
+/// V_e = Ũ α (eq. 8), summed pairwise as (α4 F³ + α2 F) + (α3 F² + α1): the order of
+/// Eigen's Vector4 dot that it replaces (the logs stay byte-identical), in registers
+/// (a Vector4 built in memory and read back stalls the simulation's loop).
+inline double static_map(const Vector4& alpha, double fe) noexcept {
+  const double f2 = fe * fe;
+  return (f2 * fe * alpha[0] + fe * alpha[2]) + (f2 * alpha[1] + alpha[3]);
+}
 
 /// Diagonal of Γ (eq. 26) for the element (M', C', K'):
 /// diag(1/(K'+C'+M'), 1/(K'+C'), 1/C', 1/K') ↔ (γ1 … γ4) ↔ (α4 … α1).

@@ -48,11 +48,19 @@ class LinearElement {
   LinearElement() = default;
 
   /// z(k) = C_out x(k) + D v(k): D ≠ 0 only for the static element.
-  double output(double v) const noexcept { return c_out_.dot(x_) + d_ * v; }
+  double output(double v) const noexcept { return output(x_, v); }
+  double output(const Eigen::Vector2d& x, double v) const noexcept {
+    return (c_out_[0] * x[0] + c_out_[1] * x[1]) + d_ * v;
+  }
   /// ż(k) at input v(k): from the state (second order), (v − K z)/C (first order), 0 (static).
   double rate(double v) const noexcept;
   /// x(k+1) = Ad x(k) + Bd v(k).
-  void advance(double v) noexcept { x_ = ad_ * x_ + bd_ * v; }
+  void advance(double v) noexcept { x_ = next(x_, v); }
+  /// Written out (Eigen's order of operations) so that a caller's local state stays in
+  /// registers: Eigen's 2×2 product spills it on every step.
+  Eigen::Vector2d next(const Eigen::Vector2d& x, double v) const noexcept {
+    return {(ad_(0, 0) * x[0] + ad_(0, 1) * x[1]) + bd_[0] * v, (ad_(1, 0) * x[0] + ad_(1, 1) * x[1]) + bd_[1] * v};
+  }
   void reset() noexcept { x_.setZero(); }
   /// At rest at z = z0 (ż = 0), in this element's state convention.
   void rest_at(double z0) noexcept;
