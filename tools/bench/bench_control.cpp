@@ -58,7 +58,7 @@ struct HandChain {
   HandChain() {
     imp::HammersteinSettings s;
     s.base.length_scale = 1000;
-    ha = imp::HammersteinImpedance(s, {.m = 0.1, .c = 60, .k = 1e4}, 1e-3);
+    ha = imp::HammersteinImpedance(s, {.m = 6.25e-4, .c = 5.0, .k = 1e4}, 1e-3);  // the block's defaults
     for (auto& m : mfac) m = pneuma::mfac::PsaMfac(pneuma::mfac::MfacParams{});
   }
   void tick() {
