@@ -29,6 +29,8 @@ add_library(pneuma_core STATIC
   src/config_relations.cpp
   src/schedule.cpp
   src/graph_build.cpp
+  src/build_detail.cpp
+  src/block_harness.cpp
   src/graph.cpp
   src/plugin_loader.cpp
   src/elf_exports.cpp

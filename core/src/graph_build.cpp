@@ -31,12 +31,6 @@ bool detail::configure_instance(BlockInstance& inst, const BlockType& bt, const 
 
 namespace {
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& e : v) s += (s.empty() ? "" : ", ") + e;
-  return s;
-}
-
 struct SourceRef {
   std::string block, port;
   int elem = -1;
@@ -147,13 +141,8 @@ class GraphBuilder {
   }
 
   void unknown_type(const BlockSpec& bs, PluginLoader& loader, const std::string& cause) {
-    if (known_types_.empty()) {  // once: a graph of many unknown types must not rescan the folders per block
-      std::vector<std::string> known;
-      for (PluginLibrary* lib : loader.load_all())
-        for (const auto& t : lib->types()) known.push_back(lib->name() + "." + t.name);
-      std::sort(known.begin(), known.end());
-      known_types_ = known.empty() ? "none found" : join(known);
-    }
+    // once: a graph of many unknown types must not rescan the folders per block
+    if (known_types_.empty()) known_types_ = detail::known_types(loader);
     d_.error(bs.type_loc, "block '" + bs.name + "': unknown block type '" + bs.type + "'" +
                               (cause.empty() ? "" : " (" + cause + ")") + "; known types: " + known_types_);
   }
@@ -213,48 +202,11 @@ class GraphBuilder {
 
   bool constant(PortInfo& in, const YNode& v, const std::string& who) {
     const auto k = static_cast<int>(in.type.kind);
-    std::vector<const YNode*> elems;
-    if (v.is_seq()) for (const auto& e : v.seq) elems.push_back(&e);
-    else elems.push_back(&v);
-    if (elems.size() != in.type.size) {
-      d_.error(v.loc, who + " is " + to_string(in.type) + "; a constant for it needs " + std::to_string(in.type.size) +
-                          " value(s), got " + std::to_string(elems.size()));
-      return false;
-    }
     const std::size_t slot = next_const_[k];
-    for (std::size_t i = 0; i < elems.size(); ++i) {
-      const std::string& s = elems[i]->scalar;
-      bool ok = elems[i]->is_scalar();
-      if (in.type.kind == Kind::real) {
-        std::string why;
-        auto x =
-            ok ? convert_to(s, element_unit(in.unit, in.type.size, static_cast<std::uint32_t>(i)), why) : std::nullopt;
-        if (x && !std::isfinite(*x)) {  // it would fault at t = 0
-          d_.error(elems[i]->loc, who + " (" + to_string(in.type) + "): '" + s + "' is not a finite number");
-          return false;
-        }
-        if (!x && ok && parse_quantity(s)) {  // a number, in a unit the port does not take
-          d_.error(elems[i]->loc, who + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
-                                      "): " + why + ", got '" + s + "'");
-          return false;
-        }
-        ok = x.has_value();
-        if (ok) g_.reals_[slot + i] = *x;
-      } else if (in.type.kind == Kind::integer) {
-        std::int64_t x = 0;
-        auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-        ok = ok && ec == std::errc() && p == s.data() + s.size();
-        if (ok) g_.ints_[slot + i] = x;
-      } else {
-        ok = ok && (s == "true" || s == "false");
-        if (ok) g_.bools_[slot + i] = s == "true";
-      }
-      if (!ok) {
-        d_.error(elems[i]->loc, who + " (" + to_string(in.type) + "): '" + s +
-                                    "' is neither BLOCK.PORT nor a constant of that type");
-        return false;
-      }
-    }
+    void* dest = in.type.kind == Kind::real      ? static_cast<void*>(&g_.reals_[slot])
+                 : in.type.kind == Kind::integer ? static_cast<void*>(&g_.ints_[slot])
+                                                 : static_cast<void*>(&g_.bools_[slot]);
+    if (!detail::read_constant(in, v, who, d_, dest)) return false;
     next_const_[k] += in.type.size;
     in.source = v.is_seq() ? "[constant]" : v.scalar;
     attach_input(in, in.type.kind, slot);
@@ -270,9 +222,7 @@ class GraphBuilder {
       auto who = [&] { return "block '" + inst.name + "': input '" + in.name + "'"; };  // for errors only
       const YNode* v = bs.inputs.is_map() ? bs.inputs.find(in.name) : nullptr;
       if (v == nullptr) {
-        d_.error(bs.inputs.is_map() ? bs.inputs.loc : inst.loc,
-                 who() + " (" + to_string(in.type) + (in.unit.empty() ? "" : ", " + in.unit) +
-                     ") is not connected; add 'inputs: {" + in.name + ": BLOCK.PORT}'");
+        d_.error(bs.inputs.is_map() ? bs.inputs.loc : inst.loc, detail::not_connected_error(inst, in));
         continue;
       }
       in.loc = v->loc;
@@ -291,10 +241,7 @@ class GraphBuilder {
       if (!src->block) continue;  // its own error was reported
       auto port = std::find_if(src->outputs.begin(), src->outputs.end(), [&](const auto& o) { return o.name == ref->port; });
       if (port == src->outputs.end()) {
-        std::vector<std::string> outs;
-        for (const auto& o : src->outputs) outs.push_back(o.name + " (" + to_string(o.type) + ")");
-        d_.error(v->loc, who() + ": block '" + src->name + "' (" + src->type + ") has no output '" + ref->port +
-                             "'; outputs: " + (outs.empty() ? "none" : join(outs)));
+        d_.error(v->loc, who() + ": " + detail::no_output_error(*src, ref->port));
         continue;
       }
       PortType st = port->type;
@@ -331,12 +278,7 @@ class GraphBuilder {
     }
     if (bs.inputs.is_map())
       for (const auto& [k, v] : bs.inputs.map)
-        if (!known.contains(k.scalar)) {
-          std::vector<std::string> ins;
-          for (const auto& in : inst.inputs) ins.push_back(in.name);
-          d_.error(k.loc, "block '" + inst.name + "' (" + inst.type + ") has no input '" + k.scalar +
-                              "'; inputs: " + (ins.empty() ? "none" : join(ins)));
-        }
+        if (!known.contains(k.scalar)) d_.error(k.loc, detail::no_input_error(inst, k.scalar));
   }
 
   Graph& g_;
