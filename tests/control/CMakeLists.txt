@@ -1,10 +1,10 @@
-# Controllers: one test per equation (models only) and graph-level tests (blocks + plant).
+# The impedance controllers: one test per equation (models only); the other plugins of the
+# loop are tested in tests/NAME/ (mfac, kinematics, trajectory, safety). Then graph-level
+# tests across plugins (blocks + plant).
 pneuma_add_test(test_control
   SOURCES test_lyapunov.cpp test_linear_element.cpp test_hammerstein_law.cpp test_adaptive_law.cpp test_impedance.cpp
           test_judger.cpp
-          test_psa_mfac.cpp test_kinematics.cpp test_trajectory.cpp test_supervisor.cpp
-  LIBS pneuma_impedance_model pneuma_mfac_model pneuma_kinematics_model pneuma_trajectory_model
-       pneuma_safety_model
+  LIBS pneuma_impedance_model
   LABELS control)
 
 # Graph-level tests of the control blocks on plants made of basic blocks.

@@ -1,5 +1,6 @@
-// Graph-level tests of the plant, sensors and valve_pwm plugins: YAML graphs are loaded,
-// run, and their logged signals checked against hand calculations.
+// Graph-level tests of the plant with the sensors and valve_pwm plugins: YAML graphs are
+// loaded, run, and their logged signals checked against hand calculations. The sensor and
+// PWM blocks alone are tested in tests/sensors and tests/valve_pwm (BlockHarness).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -95,66 +96,6 @@ log: {signals: [servo.force, servo.penetration]}
   ASSERT_FALSE(run.result.faulted) << run.result.reason;
   EXPECT_NEAR(run.column("servo.force").back(), 1e4 * run.column("servo.penetration").back(), 1e-6);
   EXPECT_NEAR(run.column("servo.force").back(), 1.0, 1e-4) << "3 mrad split 2:1 between servo and environment";
-}
-
-TEST(PlantGraph, SensorsQuantizeTheAngleAndSaturateTheForce) {
-  // θ_Y = 0.5 rad, 0.3494 rad past the point: 34.94 mm · 10 N/mm = 349.4 N along the tangent,
-  // Fx = −F cos 0.5 = −306.6 N saturates at −165 N; the angle reads in steps of 2π/8192.
-  const auto run = run_yaml(R"(
-tick: 1ms
-duration: 0.5s
-blocks:
-  ref:   {type: basic.constant, params: {value: [0, 0.5]}}
-  servo: {type: plant.servo, params: {env: paper_fixed}, inputs: {theta_ref: ref.y}}
-  enc:   {type: sensors.angle, inputs: {theta: servo.theta}}
-  ft:    {type: sensors.ft, params: {torque_range: [50, 50, 50]}, inputs: {wrench: servo.wrench}}
-log: {signals: ["enc.theta[1]", "servo.theta[1]", "ft.wrench[0]", ft.saturated, ft.force, servo.force]}
-)");
-  ASSERT_FALSE(run.result.faulted) << run.result.reason;
-  const double step = 2.0 * M_PI / 8192.0;
-  const auto& enc = run.column("enc.theta[1]");
-  const auto& th = run.column("servo.theta[1]");
-  for (std::size_t k = 0; k < enc.size(); k += 7) {
-    EXPECT_NEAR(std::remainder(enc[k] + M_PI, step), 0.0, 1e-9);
-    EXPECT_LE(std::abs(enc[k] - th[k]), 0.5 * step + 1e-12);
-  }
-  EXPECT_EQ(run.column("ft.wrench[0]").back(), -165.0);
-  EXPECT_EQ(run.column("ft.saturated").back(), 1.0);
-  EXPECT_EQ(run.at("ft.saturated", 0.0), 0.0);
-  EXPECT_NEAR(run.column("servo.force").back(), 1e4 * 0.1 * (0.5 - kThetaE), 1e-6);
-}
-
-TEST(PlantGraph, PwmGoesToItsSafeStateOnAFault) {
-  // 0/0 makes the antagonist's command NaN: the graph faults and the PWM puts every inlet
-  // closed and every exhaust open (safe_state: exhaust). NaN duties alone would close all.
-  const std::string graph = R"(
-tick: 1ms
-duration: 1s
-blocks:
-  num:  {type: basic.constant, params: {value: [0, 0]}}
-  den:  {type: basic.constant, params: {value: [DEN, DEN]}}
-  q:    {type: basic.product, params: {op: "/", size: 2}, inputs: {u1: num.y, u2: den.y}}
-  map:  {type: valve_pwm.antagonist, inputs: {command: q.y}}
-  pwm:  {type: valve_pwm.pwm, params: {safe_state: SAFE}, inputs: {duty: map.duty}}
-log: {signals: all}
-)";
-  const auto with = [&](const char* den, const char* safe) {
-    std::string g = graph;
-    for (std::size_t at; (at = g.find("DEN")) != std::string::npos;) g.replace(at, 3, den);
-    g.replace(g.find("SAFE"), 4, safe);
-    return run_yaml(g);
-  };
-  const auto healthy = with("1", "exhaust");
-  EXPECT_FALSE(healthy.result.faulted) << healthy.result.reason;
-  EXPECT_EQ(healthy.result.ticks, 1000);
-
-  const auto bad = with("0", "exhaust");
-  ASSERT_TRUE(bad.result.faulted);
-  for (int k = 0; k < 8; ++k)
-    EXPECT_EQ(bad.column("pwm.valves[" + std::to_string(k) + "]").back(), k % 2 == 1 ? 1.0 : 0.0) << k;
-  const auto hold = with("0", "hold");
-  ASSERT_TRUE(hold.result.faulted);
-  for (int k = 0; k < 8; ++k) EXPECT_EQ(hold.column("pwm.valves[" + std::to_string(k) + "]").back(), 0.0) << k;
 }
 
 TEST(PlantGraph, EveryDemoConfigRuns) {
