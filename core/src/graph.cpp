@@ -184,4 +184,59 @@ std::optional<std::vector<SignalRef>> Graph::signals(const std::string& name, st
   return std::nullopt;
 }
 
+std::optional<std::vector<SignalRef>> Graph::port_signals(const std::string& name, std::string& why) const {
+  const auto dot = name.find('.');
+  if (dot == std::string::npos) {
+    why = "'" + name + "' is not BLOCK.PORT";
+    return std::nullopt;
+  }
+  if (auto out = signals(name, why)) return out;
+  const BlockInstance* b = find_block(name.substr(0, dot));
+  if (b == nullptr) return std::nullopt;  // signals() said so
+  std::string pname = name.substr(dot + 1);
+  int elem = -1;
+  if (auto br = pname.find('['); br != std::string::npos && pname.back() == ']') {
+    const std::string idx = pname.substr(br + 1, pname.size() - br - 2);
+    auto [p, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), elem);
+    if (ec != std::errc() || p != idx.data() + idx.size() || elem < 0) return std::nullopt;  // signals() said so
+    pname = pname.substr(0, br);
+  }
+  for (const auto& in : b->inputs) {
+    if (in.name != pname || in.bound == nullptr) continue;
+    if (elem >= static_cast<int>(in.type.size)) {
+      why = "index " + std::to_string(elem) + " out of range for '" + b->name + "." + pname + "' (" +
+            to_string(in.type) + ")";
+      return std::nullopt;
+    }
+    const std::size_t width = in.type.kind == Kind::real      ? sizeof(double)
+                              : in.type.kind == Kind::integer ? sizeof(std::int64_t)
+                                                              : sizeof(bool);
+    std::vector<SignalRef> out;
+    for (std::uint32_t i = 0; i < in.type.size; ++i) {
+      if (elem >= 0 && static_cast<std::uint32_t>(elem) != i) continue;
+      std::string n = b->name + "." + in.name;
+      if (in.type.size > 1) n += "[" + std::to_string(i) + "]";
+      out.push_back({n, in.type.kind, static_cast<const char*>(in.bound) + i * width});
+    }
+    return out;
+  }
+  std::string ins;
+  for (const auto& in : b->inputs) ins += (ins.empty() ? "" : ", ") + in.name;
+  why += "; inputs: " + (ins.empty() ? std::string("none") : ins);
+  return std::nullopt;
+}
+
+const RoleSpec* Graph::find_role(const std::string& role) const {
+  for (const auto& r : spec_.roles)
+    if (r.name == role) return &r;
+  return nullptr;
+}
+
+std::optional<std::vector<SignalRef>> Graph::role_signals(const std::string& role) const {
+  const RoleSpec* r = find_role(role);
+  if (r == nullptr) return std::nullopt;
+  std::string why;
+  return port_signals(r->signal, why);
+}
+
 }  // namespace pneuma

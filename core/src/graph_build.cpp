@@ -293,6 +293,11 @@ std::unique_ptr<Graph> Graph::build(GraphSpec spec, Diagnostics& diags) {
   g->spec_ = std::move(spec);
   GraphBuilder b(*g, diags);
   if (!b.run(loader) || !diags.empty()) return nullptr;
+  for (const auto& r : g->spec_.roles) {  // every role's signal resolves, whatever tool reads it
+    std::string why;
+    if (!g->port_signals(r.signal, why)) diags.error(r.loc, "role '" + r.name + "': " + why);
+  }
+  if (!diags.empty()) return nullptr;
   for (auto& [name, lib] : loader.loaded()) g->libs_.emplace(name, std::move(lib));
   return g;
 }

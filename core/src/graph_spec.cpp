@@ -99,7 +99,7 @@ void apply_set(YNode& root, const std::string& set, Diagnostics& diags) {
   if (!root.is_map()) return;
   // BLOCK.PARAM=VALUE names a parameter; any other path starts at the top of the graph:
   // a key (duration=5s) or a path into one of the sections that are maps
-  static const std::vector<std::string> sections = {"blocks", "log", "realtime"};
+  static const std::vector<std::string> sections = {"blocks", "log", "realtime", "roles"};
   const YNode* blocks = root.find("blocks");
   if (path.size() == 2 && blocks && blocks->is_map() && blocks->find(path[0]) != nullptr) {
     path = {"blocks", path[0], "params", path[1]};
@@ -212,6 +212,21 @@ void read_log(const YNode& n, GraphSpec& g, Diagnostics& diags) {
   }
 }
 
+void read_roles(const YNode& n, GraphSpec& g, Diagnostics& diags) {
+  g.roles_loc = n.loc;
+  if (!n.is_map()) {
+    diags.error(n.loc, "'roles' expects a map of ROLE: BLOCK.PORT (e.g. {force: ft.force})");
+    return;
+  }
+  for (const auto& [k, v] : n.map) {
+    if (!v.is_scalar() || v.scalar.find('.') == std::string::npos)
+      diags.error(v.loc, "role '" + k.scalar + "' expects BLOCK.PORT or BLOCK.PORT[i], found " +
+                             (v.is_scalar() ? "'" + v.scalar + "'" : std::string(v.type_name())));
+    else
+      g.roles.push_back({k.scalar, v.scalar, v.loc});
+  }
+}
+
 void read_realtime(const YNode& n, GraphSpec& g, Diagnostics& diags) {
   g.realtime.loc = n.loc;
   if (!n.is_map()) {
@@ -288,8 +303,10 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
     return g;
   }
   check_keys(root, {"tick", "duration", "seed", "plugin_paths", "blocks", "log", "include", "on_nan", "realtime", "swaps",
-              "control_socket"},
+              "control_socket", "roles"},
              "the graph", diags);
+  g.roles_loc = root.loc;
+  if (const YNode* r = root.find("roles")) read_roles(*r, g, diags);
   if (const YNode* t = root.find("tick")) {
     g.tick_loc = t->loc;
     if (auto ns = duration_value(*t, "tick", diags)) {

@@ -264,7 +264,8 @@ TEST(UnitChecks, ControlBlocksStateTheirOpenIntervalsAndRelationsInTheirSpecs) {
 TEST(UnitChecks, AFullPathSetReachesEverySection) {
   const std::string g = "tick: 1ms\nblocks:\n  amp: {type: basic.gain, inputs: {u: 1}}\n";
   LoadOptions o;
-  o.sets = {"realtime.overrun=stop", "realtime.max_late=2ms", "log.period=2ms", "blocks.amp.period=2ms", "amp.k=3"};
+  o.sets = {"realtime.overrun=stop", "realtime.max_late=2ms", "log.period=2ms", "blocks.amp.period=2ms", "amp.k=3",
+            "roles.gain_out=amp.y"};
   Diagnostics d;
   const GraphSpec s = read_graph_text(g, "<t>", o, d);
   EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.list().front().message);
@@ -273,11 +274,14 @@ TEST(UnitChecks, AFullPathSetReachesEverySection) {
   EXPECT_EQ(s.log.period_ns, 2000000);
   ASSERT_EQ(s.blocks.size(), 1u);
   EXPECT_EQ(s.blocks[0].period_ns, 2000000);
+  ASSERT_EQ(s.roles.size(), 1u);
+  EXPECT_EQ(s.roles[0].name, "gain_out");
+  EXPECT_EQ(s.roles[0].signal, "amp.y");
   o.sets = {"nowhere.x=1"};
   EXPECT_EQ(only_error(g, o),
             "1:1: --set 'nowhere.x=1': no block named 'nowhere' (blocks: amp) and no section of that "
             "name; write BLOCK.PARAM=VALUE, a top-level KEY=VALUE (duration=5s) or a full path into "
-            "blocks, log, realtime (realtime.overrun=stop, log.period=2ms, blocks.amp.period=2ms)");
+            "blocks, log, realtime, roles (realtime.overrun=stop, log.period=2ms, blocks.amp.period=2ms)");
 }
 
 TEST(UnitChecks, TheCliAcceptsAFullPathIntoRealtime) {

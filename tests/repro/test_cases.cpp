@@ -2,6 +2,7 @@
 // figure has its three controllers on both plants, every graph loads.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -54,4 +55,68 @@ TEST(ReproCases, EveryGraphLoads) {
     const auto d = pneuma::testing::check_file(c.file);
     EXPECT_TRUE(d.empty()) << c.name << ": " << (d.empty() ? "" : d.front().str());
   }
+}
+
+namespace {
+
+// A case that includes a real one and changes its roles: the run's error text.
+std::string error_with_roles(const std::string& roles, int* roles_line = nullptr) {
+  const auto dir = pneuma::testing::scratch_dir("repro_roles");
+  const std::string file = (dir / "fig06_servo_working.yaml").string();
+  {
+    std::ofstream out(file);
+    out << "# a case whose roles are wrong on purpose\ninclude: [" << kDir << "/fig06_servo_working.yaml]\n"
+        << "roles: " << roles << "\n";
+  }
+  if (roles_line) *roles_line = 3;
+  CaseId id;
+  EXPECT_TRUE(parse_case_name("fig06_servo_working", id));
+  id.file = file;
+  return run_case(id, pneuma::testing::test_options(), 0.01).error;
+}
+
+}  // namespace
+
+TEST(ReproCases, EveryCaseNamesItsRolesAndTheHaCasesAlpha) {
+  for (const auto& c : discover_cases(kDir, "fig0[6]_*")) {
+    const CaseRun r = run_case(c, pneuma::testing::test_options(), 0.5);
+    ASSERT_TRUE(r.error.empty()) << c.name << ": " << r.error;
+    EXPECT_EQ(r.sig.force_ref, 3.0) << c.name;  // Fig. 6: F_r = 3 N
+    EXPECT_EQ(r.sig.tripped.size(), r.sig.t.size()) << c.name;
+    EXPECT_EQ(r.alpha[2].empty(), c.controller == "conventional" || c.controller == "planned") << c.name;
+    if (!r.alpha[2].empty()) {
+      EXPECT_EQ(r.alpha[2].front(), 1.0) << c.name;  // α2(0) = 1
+    }
+  }
+}
+
+TEST(ReproCases, AnUnknownRoleSignalIsALoadErrorAtItsValue) {
+  int line = 0;
+  const std::string e = error_with_roles("{force: imp.forse}", &line);
+  EXPECT_NE(e.find("fig06_servo_working.yaml:" + std::to_string(line) + ":16: error: role 'force': block 'imp' has no "
+                   "output 'forse'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("inputs: x_p, x, force, force_ref, contact"), std::string::npos) << e;
+  EXPECT_NE(error_with_roles("{force: sensor.force}").find(":3:16: error: role 'force': no block named 'sensor'"),
+            std::string::npos);
+}
+
+TEST(ReproCases, AMissingOrMisshapenRoleIsALocatedError) {
+  // a null removes the key the included base declares
+  const std::string missing = error_with_roles("{plan_theta: null}");
+  EXPECT_NE(missing.find("configs/paper/base/servo.yaml:"), std::string::npos) << missing;
+  EXPECT_NE(missing.find(": error: reproduce needs role 'plan_theta' (the planned θ_Y [rad]) in the graph's 'roles:' "
+                         "section"),
+            std::string::npos)
+      << missing;
+  const std::string size = error_with_roles("{alpha: \"imp.alpha[2]\"}");
+  EXPECT_NE(size.find(":3:16: error: role 'alpha' (the HA controller's [α4, α3, α2, α1]) needs 4 element(s); "
+                      "'imp.alpha[2]' has 1"),
+            std::string::npos)
+      << size;
+  const std::string wired = error_with_roles("{force_ref: imp.force}");
+  EXPECT_NE(wired.find(":3:20: error: role 'force_ref': 'imp.force' must be a scalar input set to a constant"),
+            std::string::npos)
+      << wired;
 }

@@ -27,20 +27,62 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-const PortInfo* input_of(const BlockInstance& b, const std::string& port) {
-  for (const auto& p : b.inputs)
-    if (p.name == port) return &p;
-  return nullptr;
+// The roles a case graph declares in its `roles:` section (configs/paper/base/*.yaml and
+// ctrl/ha_*.yaml): the name, the element count, whether a case may go without it.
+struct RoleNeed {
+  const char* name;
+  std::uint32_t size;
+  bool required;
+  const char* what;
+};
+constexpr RoleNeed kRoles[] = {
+    {"force", 1, true, "the contact force the controller sees [N]"},
+    {"in_contact", 1, true, "the plant's contact flag"},
+    {"plan_theta", 1, true, "the planned θ_Y [rad]"},
+    {"env_position", 3, true, "the environment's contact point (x, y, z) [m]"},
+    {"tripped", 1, false, "the supervisor's trip flag"},
+    {"trip_reason", 1, false, "the supervisor's trip reason code"},
+    {"alpha", 4, false, "the HA controller's [α4, α3, α2, α1]"},
+};
+enum RoleIndex { kForce, kContact, kPlan, kEnv, kTrip, kReason, kAlpha };  // into kRoles
+
+[[noreturn]] void located(const Location& at, std::string message) {
+  Diagnostics d;
+  d.error(at, std::move(message));
+  throw GraphError(std::move(d));
 }
 
-const BlockInstance* block_of_type(const Graph& g, const std::string& type) {
-  for (const auto& b : g.blocks())
-    if (b.type == type) return &b;
-  return nullptr;
+// The columns of role `need` (empty when an optional role is absent); errors at the role.
+std::vector<SignalRef> role_columns(const Graph& g, const RoleNeed& need) {
+  const RoleSpec* r = g.find_role(need.name);
+  if (r == nullptr) {
+    if (!need.required) return {};
+    located(g.spec().roles_loc, std::string("reproduce needs role '") + need.name + "' (" + need.what +
+                                    ") in the graph's 'roles:' section, e.g. 'roles: {" + need.name + ": BLOCK.PORT}'");
+  }
+  auto refs = g.role_signals(need.name);  // resolves: the graph checked it when it was built
+  if (!refs || refs->size() != need.size)
+    located(r->loc, "role '" + std::string(need.name) + "' (" + need.what + ") needs " + std::to_string(need.size) +
+                        " element(s); '" + r->signal + "' has " + std::to_string(refs ? refs->size() : 0));
+  return *refs;
 }
 
-// Columns wanted from the graph, in this order (alpha last, optional).
-enum Col { kForce, kContact, kPlan, kEnvX, kEnvZ, kTrip, kReason, kAlpha0 };
+// F_r: the role force_ref names an input set to a constant.
+double force_ref(const Graph& g) {
+  const RoleSpec* r = g.find_role("force_ref");
+  if (r == nullptr)
+    located(g.spec().roles_loc, "reproduce needs role 'force_ref' (the controller's F_r input, a constant [N]) in the "
+                                "graph's 'roles:' section, e.g. 'roles: {force_ref: imp.force_ref}'");
+  const auto dot = r->signal.find('.');
+  const BlockInstance* b = g.find_block(r->signal.substr(0, dot));
+  const PortInfo* in = nullptr;
+  if (b != nullptr)
+    for (const auto& p : b->inputs)
+      if (p.name == r->signal.substr(dot + 1)) in = &p;
+  if (in == nullptr || in->src_block >= 0 || in->type != PortType{Kind::real, 1})
+    located(r->loc, "role 'force_ref': '" + r->signal + "' must be a scalar input set to a constant (F_r [N])");
+  return *static_cast<const double*>(in->bound);
+}
 
 }  // namespace
 
@@ -85,31 +127,13 @@ CaseRun run_case(const CaseId& id, const LoadOptions& lo, double seconds) {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     auto g = Graph::from_file(id.file, lo);
-    const BlockInstance* imp = g->find_block("imp");
-    const BlockInstance* plant = block_of_type(*g, "plant.servo");
-    if (!plant) plant = block_of_type(*g, "plant.wrist");
-    const BlockInstance* plan = block_of_type(*g, "trajectory.joint");
-    if (!imp || !plant || !plan) throw std::runtime_error("the graph needs an 'imp' block, a plant and a trajectory.joint");
-    const PortInfo* fsrc = input_of(*imp, "force");
-    const PortInfo* fref = input_of(*imp, "force_ref");
-    if (!fsrc || !fref || fref->src_block >= 0 || fsrc->src_block < 0)
-      throw std::runtime_error("imp.force must be wired and imp.force_ref must be a constant");
-    r.sig.force_ref = std::stod(fref->source);
-    std::vector<std::string> names = {fsrc->source, plant->name + ".in_contact", plan->name + ".theta[1]",
-                                      plant->name + ".x_env[0]", plant->name + ".x_env[2]"};
-    const bool has_sup = g->find_block("sup") != nullptr;
-    names.push_back(has_sup ? "sup.tripped" : plant->name + ".in_contact");  // placeholders keep the order
-    names.push_back(has_sup ? "sup.reason" : plant->name + ".in_contact");
-    bool has_alpha = false;
-    for (const auto& p : imp->outputs) has_alpha = has_alpha || p.name == "alpha";
-    if (has_alpha)
-      for (int k = 0; k < 4; ++k) names.push_back("imp.alpha[" + std::to_string(k) + "]");
+    r.sig.force_ref = force_ref(*g);
     RunOptions ro;
-    for (const auto& nm : names) {
-      std::string why;
-      auto refs = g->signals(nm, why);
-      if (!refs || refs->size() != 1) throw std::runtime_error("signal '" + nm + "': " + why);
-      ro.columns.push_back(refs->front());
+    std::vector<std::size_t> first;  // per role of kRoles: its first column, or npos
+    for (const RoleNeed& need : kRoles) {
+      const auto cols = role_columns(*g, need);
+      first.push_back(cols.empty() ? std::string::npos : ro.columns.size());
+      ro.columns.insert(ro.columns.end(), cols.begin(), cols.end());
     }
     if (seconds > 0) r.duration_s = seconds;
     else if (g->spec().duration_ns) r.duration_s = static_cast<double>(*g->spec().duration_ns) * 1e-9;
@@ -122,17 +146,17 @@ CaseRun run_case(const CaseId& id, const LoadOptions& lo, double seconds) {
     r.fault = res.reason;
     auto& c = sink.columns;
     r.sig.t = std::move(sink.t);
-    r.sig.force = std::move(c[kForce]);
-    r.sig.in_contact = std::move(c[kContact]);
-    r.sig.plan_theta = std::move(c[kPlan]);
+    r.sig.force = std::move(c[first[kForce]]);
+    r.sig.in_contact = std::move(c[first[kContact]]);
+    r.sig.plan_theta = std::move(c[first[kPlan]]);
+    const auto& env_x = c[first[kEnv]];
+    const auto& env_z = c[first[kEnv] + 2];
     r.sig.env_theta.resize(r.sig.t.size());
-    for (std::size_t i = 0; i < r.sig.t.size(); ++i) r.sig.env_theta[i] = std::atan2(c[kEnvX][i], c[kEnvZ][i]);
-    if (has_sup) {
-      r.sig.tripped = std::move(c[kTrip]);
-      r.sig.trip_reason = std::move(c[kReason]);
-    }
-    if (has_alpha)
-      for (int k = 0; k < 4; ++k) r.alpha[k] = std::move(c[kAlpha0 + k]);
+    for (std::size_t i = 0; i < r.sig.t.size(); ++i) r.sig.env_theta[i] = std::atan2(env_x[i], env_z[i]);
+    if (first[kTrip] != std::string::npos) r.sig.tripped = std::move(c[first[kTrip]]);
+    if (first[kReason] != std::string::npos) r.sig.trip_reason = std::move(c[first[kReason]]);
+    if (first[kAlpha] != std::string::npos)
+      for (std::size_t k = 0; k < 4; ++k) r.alpha[k] = std::move(c[first[kAlpha] + k]);
     r.m = compute_metrics(r.sig);
   } catch (const GraphError& e) {
     for (const auto& d : e.diagnostics().list()) r.error += d.str() + "; ";

@@ -15,3 +15,6 @@ blocks:
              theta: servo.theta, sensor: servo.wrench, monitor: imp.x_r, reset: false}
 log: {signals: [plan.theta, servo.theta, servo.force, servo.in_contact, servo.x_env, judge.contact, imp,
                 sup.tripped]}
+# The signals `pneuma reproduce` reads (tools/reproduce/cases.cpp); ctrl/ha_*.yaml add alpha.
+roles: {force: imp.force, force_ref: imp.force_ref, in_contact: servo.in_contact, plan_theta: "plan.theta[1]",
+        env_position: servo.x_env, tripped: sup.tripped, trip_reason: sup.reason}

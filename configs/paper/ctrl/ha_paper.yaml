@@ -8,3 +8,4 @@ blocks:
     type: impedance.hammerstein
     params: {mode: paper, length_unit: mm, K_d: 1N/mm, C_d: 1N*s/mm, M_d: 1N*s^2/mm,
              alpha0: [0, 0, 1, 0], gamma_rule: eq26, gamma_scale: 1}
+roles: {alpha: imp.alpha}  # [α4, α3, α2, α1] in the reproduction's data and REPORT.md

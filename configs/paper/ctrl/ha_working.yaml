@@ -9,3 +9,4 @@ blocks:
     type: impedance.hammerstein
     params: {mode: working, length_unit: mm, K_d: 10N/mm, C_d: 0.005N*s/mm, M_d: 6.25e-7N*s^2/mm,
              alpha0: [0, 0, 1, 0], rates: [0, 0, 30, 10], outside: reset}
+roles: {alpha: imp.alpha}  # [α4, α3, α2, α1] in the reproduction's data and REPORT.md

@@ -162,6 +162,15 @@ class Graph {
   /// "blk.port", "blk.port[i]" (a vector port expands to its elements), "blk" (all its
   /// outputs) or "all". Returns nullopt and sets `why` when the name is unknown.
   std::optional<std::vector<SignalRef>> signals(const std::string& name, std::string& why) const;
+  /// Like signals() for "blk.port" and "blk.port[i]", where the port may also be an input:
+  /// the elements it reads (its source's slots, or its constant's).
+  std::optional<std::vector<SignalRef>> port_signals(const std::string& name, std::string& why) const;
+  /// The entry of the `roles:` section named `role`, or nullptr (its signal resolves: the
+  /// graph checked it when it was built).
+  const RoleSpec* find_role(const std::string& role) const;
+  /// The signals of role `role` (one per element), or nullopt when the graph has no such role.
+  std::optional<std::vector<SignalRef>> role_signals(const std::string& role) const;
+
   /// Every library the graph holds (for status output).
   const std::map<std::string, std::unique_ptr<PluginLibrary>>& libraries() const { return libs_; }
 

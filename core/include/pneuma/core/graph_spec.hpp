@@ -53,6 +53,15 @@ struct SwapSpec {
   Location loc;
 };
 
+/// One entry of the `roles:` section: a name a tool finds a signal by (reproduce's force,
+/// force_ref, in_contact, …) and that signal, "BLOCK.PORT" or "BLOCK.PORT[i]": an output,
+/// or an input (then the value the input reads: its source's, or its constant). The graph
+/// checks every role's signal when it is built; which roles a tool needs is the tool's.
+struct RoleSpec {
+  std::string name, signal;
+  Location loc;  ///< of the signal's text
+};
+
 struct GraphSpec {
   std::string file;  ///< path as given ("<string>" for text)
   std::string dir;   ///< folder that relative paths are resolved against
@@ -69,6 +78,8 @@ struct GraphSpec {
   RealtimeSpec realtime;
   std::vector<SwapSpec> swaps;
   std::string control_socket;  ///< `control_socket: PATH` (live swaps; --socket overrides)
+  std::vector<RoleSpec> roles;
+  Location roles_loc;  ///< of the `roles:` section, or of the graph when it has none
   YNode root;  ///< a document that is not a map of graph keys (empty otherwise: the sections are read above)
 };
 
