@@ -8,7 +8,7 @@ add_library(pneuma_impedance_model STATIC
   adaptive_law.cpp
   conventional_impedance.cpp
   hammerstein_impedance.cpp)
-target_include_directories(pneuma_impedance_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pneuma_impedance_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(pneuma_impedance_model PUBLIC Eigen3::Eigen)
 pneuma_plugin_visibility(pneuma_impedance_model)
 

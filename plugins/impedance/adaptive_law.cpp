@@ -1,4 +1,4 @@
-#include "adaptive_law.hpp"
+#include "impedance/adaptive_law.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -59,7 +59,7 @@
 
 #include <array>
 
-#include "hammerstein_law.hpp"
+#include "impedance/hammerstein_law.hpp"
 
 namespace pneuma::impedance {
 

@@ -16,8 +16,8 @@
 #include <string>
 
 #include "pneuma/block.hpp"
-#include "reference_law.hpp"
-#include "step_result.hpp"
+#include "impedance/reference_law.hpp"
+#include "impedance/step_result.hpp"
 
 namespace pneuma::impedance {
 

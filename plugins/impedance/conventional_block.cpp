@@ -20,7 +20,7 @@
 
 #include "block_common.hpp"
 #include "blocks.hpp"
-#include "conventional_impedance.hpp"
+#include "impedance/conventional_impedance.hpp"
 
 namespace pneuma::impedance {
 

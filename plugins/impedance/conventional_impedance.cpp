@@ -1,4 +1,4 @@
-#include "conventional_impedance.hpp"
+#include "impedance/conventional_impedance.hpp"
 
 namespace pneuma::impedance {
 

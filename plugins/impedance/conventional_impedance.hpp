@@ -11,9 +11,9 @@
 // Parameters in SI (N/m, N·s/m, N·s²/m); internally in settings.length_scale units.
 #pragma once
 
-#include "linear_element.hpp"
-#include "reference_law.hpp"
-#include "step_result.hpp"
+#include "impedance/linear_element.hpp"
+#include "impedance/reference_law.hpp"
+#include "impedance/step_result.hpp"
 
 namespace pneuma::impedance {
 

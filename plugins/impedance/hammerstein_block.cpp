@@ -52,7 +52,7 @@
 
 #include "block_common.hpp"
 #include "blocks.hpp"
-#include "hammerstein_impedance.hpp"
+#include "impedance/hammerstein_impedance.hpp"
 
 namespace pneuma::impedance {
 

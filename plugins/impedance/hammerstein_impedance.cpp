@@ -1,8 +1,8 @@
-#include "hammerstein_impedance.hpp"
+#include "impedance/hammerstein_impedance.hpp"
 
 #include <stdexcept>
 
-#include "lyapunov.hpp"
+#include "impedance/lyapunov.hpp"
 
 namespace pneuma::impedance {
 

@@ -18,11 +18,11 @@
 
 #include <Eigen/Core>
 
-#include "adaptive_law.hpp"
-#include "conventional_impedance.hpp"
-#include "hammerstein_law.hpp"
-#include "linear_element.hpp"
-#include "reference_law.hpp"
+#include "impedance/adaptive_law.hpp"
+#include "impedance/conventional_impedance.hpp"
+#include "impedance/hammerstein_law.hpp"
+#include "impedance/linear_element.hpp"
+#include "impedance/reference_law.hpp"
 
 namespace pneuma::impedance {
 

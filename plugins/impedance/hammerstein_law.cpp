@@ -1,4 +1,4 @@
-#include "hammerstein_law.hpp"
+#include "impedance/hammerstein_law.hpp"
 
 #include <algorithm>
 #include <cmath>

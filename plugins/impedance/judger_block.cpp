@@ -21,7 +21,7 @@
 #include <cmath>
 
 #include "blocks.hpp"
-#include "contact_judger.hpp"
+#include "impedance/contact_judger.hpp"
 #include "pneuma/block.hpp"
 
 namespace pneuma::impedance {

@@ -1,4 +1,4 @@
-#include "linear_element.hpp"
+#include "impedance/linear_element.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "lyapunov.hpp"
+#include "impedance/lyapunov.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>

@@ -1,6 +1,6 @@
 # kinematics: forward/inverse kinematics of the wrist and the muscle lengths of eq. 22.
 add_library(pneuma_kinematics_model STATIC wrist_kinematics.cpp)
-target_include_directories(pneuma_kinematics_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(pneuma_kinematics_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(pneuma_kinematics_model PUBLIC Eigen3::Eigen)
 pneuma_plugin_visibility(pneuma_kinematics_model)
 

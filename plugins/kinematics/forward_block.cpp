@@ -4,7 +4,7 @@
 // Outputs: x_ee double[3] m, s double[2] m (arc lengths on the lever's circle).
 // Params:  lever m (> 0, default 100 mm, paper §IV).
 #include "blocks.hpp"
-#include "wrist_kinematics.hpp"
+#include "kinematics/wrist_kinematics.hpp"
 
 namespace pneuma::kinematics {
 

@@ -10,7 +10,7 @@
 //          (default 170 mm each: the plant's defaults, not in the paper); mode
 //          working|paper; r m (paper only, default 25 mm).
 #include "blocks.hpp"
-#include "wrist_kinematics.hpp"
+#include "kinematics/wrist_kinematics.hpp"
 
 namespace pneuma::kinematics {
 

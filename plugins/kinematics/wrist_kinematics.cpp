@@ -1,4 +1,4 @@
-#include "wrist_kinematics.hpp"
+#include "kinematics/wrist_kinematics.hpp"
 
 #include <cmath>
 

@@ -30,7 +30,7 @@
 
 #include "pneuma/block.hpp"
 #include "pneuma/plugin.hpp"
-#include "psa_mfac.hpp"
+#include "mfac/psa_mfac.hpp"
 
 namespace pneuma::mfac {
 

@@ -1,4 +1,4 @@
-#include "psa_mfac.hpp"
+#include "mfac/psa_mfac.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "calibration.hpp"
+#include "rig/calibration.hpp"
 
 #include <cmath>
 #include <limits>

@@ -10,7 +10,7 @@
 //   (10 ms), restart s (0.1 s: the streaming request is repeated after this silence).
 #include <cmath>
 
-#include "netft_link.hpp"
+#include "rig/netft_link.hpp"
 #include "pneuma/block.hpp"
 #include "pneuma/plugin.hpp"
 

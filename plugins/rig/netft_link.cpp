@@ -1,5 +1,5 @@
 // NetFtLink: one Boost.Asio UDP socket on one io_context thread.
-#include "netft_link.hpp"
+#include "rig/netft_link.hpp"
 
 #include <array>
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange without it

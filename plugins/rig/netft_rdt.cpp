@@ -1,5 +1,5 @@
 // RDT request/record codec (netft_link.hpp); no Asio here, so the fuzzer builds it alone.
-#include "netft_link.hpp"
+#include "rig/netft_link.hpp"
 
 namespace pneuma::rig {
 

@@ -40,12 +40,12 @@
 #include <stdexcept>
 #include <thread>
 
-#include "calibration.hpp"
+#include "rig/calibration.hpp"
 #include "pneuma/block.hpp"
 #include "pneuma/plugin.hpp"
-#include "serial_link.hpp"
+#include "rig/serial_link.hpp"
 #ifdef PNEUMA_RIG_HAVE_SIMAVR
-#include "sim/emulated_rig.hpp"
+#include "rig/sim/emulated_rig.hpp"
 #endif
 
 namespace pneuma::rig {

@@ -1,5 +1,5 @@
 // SerialLink: Boost.Asio serial port on one io_context thread (every handler runs there).
-#include "serial_link.hpp"
+#include "rig/serial_link.hpp"
 
 #include <array>
 #include <utility>  // before Asio: Boost 1.74 awaitable.hpp uses std::exchange without it

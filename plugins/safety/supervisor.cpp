@@ -1,4 +1,4 @@
-#include "supervisor.hpp"
+#include "safety/supervisor.hpp"
 
 #include <cmath>
 #include <cstring>

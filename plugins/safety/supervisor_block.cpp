@@ -21,7 +21,7 @@
 
 #include "pneuma/block.hpp"
 #include "pneuma/plugin.hpp"
-#include "supervisor.hpp"
+#include "safety/supervisor.hpp"
 
 namespace pneuma::safety {
 

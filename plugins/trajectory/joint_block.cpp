@@ -13,7 +13,7 @@
 
 #include "pneuma/block.hpp"
 #include "pneuma/plugin.hpp"
-#include "shapes.hpp"
+#include "trajectory/shapes.hpp"
 
 namespace pneuma::trajectory {
 

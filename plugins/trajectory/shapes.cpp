@@ -1,4 +1,4 @@
-#include "shapes.hpp"
+#include "trajectory/shapes.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "adaptive_law.hpp"
+#include "impedance/adaptive_law.hpp"
 
 namespace imp = pneuma::impedance;
 using imp::Vector4;

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "hammerstein_impedance.hpp"
-#include "hammerstein_law.hpp"
-#include "lyapunov.hpp"
+#include "impedance/hammerstein_impedance.hpp"
+#include "impedance/hammerstein_law.hpp"
+#include "impedance/lyapunov.hpp"
 
 namespace imp = pneuma::impedance;
 using imp::Vector4;

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "conventional_impedance.hpp"
-#include "hammerstein_impedance.hpp"
+#include "impedance/conventional_impedance.hpp"
+#include "impedance/hammerstein_impedance.hpp"
 
 namespace imp = pneuma::impedance;
 

@@ -2,7 +2,7 @@
 // (F ≠ 0) and the latched working reading with its two ways out.
 #include <gtest/gtest.h>
 
-#include "contact_judger.hpp"
+#include "impedance/contact_judger.hpp"
 
 namespace imp = pneuma::impedance;
 using J = imp::ContactJudger;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "linear_element.hpp"
+#include "impedance/linear_element.hpp"
 
 namespace imp = pneuma::impedance;
 

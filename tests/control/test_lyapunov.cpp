@@ -3,8 +3,8 @@
 
 #include <Eigen/Dense>
 
-#include "linear_element.hpp"
-#include "lyapunov.hpp"
+#include "impedance/linear_element.hpp"
+#include "impedance/lyapunov.hpp"
 
 namespace imp = pneuma::impedance;
 

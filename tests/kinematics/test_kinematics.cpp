@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "wrist_kinematics.hpp"
+#include "kinematics/wrist_kinematics.hpp"
 
 namespace kin = pneuma::kinematics;
 constexpr double kPi = std::numbers::pi;

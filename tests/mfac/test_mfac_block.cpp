@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "pneuma/core/block_harness.hpp"
-#include "psa_mfac.hpp"
+#include "mfac/psa_mfac.hpp"
 
 using pneuma::BlockHarness;
 namespace mf = pneuma::mfac;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "psa_mfac.hpp"
+#include "mfac/psa_mfac.hpp"
 
 namespace mf = pneuma::mfac;
 

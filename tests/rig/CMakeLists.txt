@@ -43,7 +43,7 @@ if(fuzz_ok)
     COMMAND ${PNEUMA_CLANGXX} -x c -std=c99 ${fuzz_flags} -fsanitize=fuzzer-no-link -c
             ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.c -o ${fuzz_obj}
     COMMAND ${PNEUMA_CLANGXX} -std=c++20 ${fuzz_flags} -fsanitize=fuzzer
-            -I${PROJECT_SOURCE_DIR}/firmware/protocol -I${PROJECT_SOURCE_DIR}/plugins/rig -I${PROJECT_SOURCE_DIR}/core/include
+            -I${PROJECT_SOURCE_DIR}/firmware/protocol -I${PROJECT_SOURCE_DIR}/plugins -I${PROJECT_SOURCE_DIR}/core/include
             ${fuzz_src} ${fuzz_obj} -o ${fuzz_bin}
     DEPENDS ${fuzz_src} ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.c ${PROJECT_SOURCE_DIR}/firmware/protocol/rig_protocol.h
     COMMENT "clang libFuzzer: rig frame and RDT decoders" VERBATIM)

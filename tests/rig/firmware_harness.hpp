@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "rig_protocol.h"
-#include "sim/avr_emulator.hpp"
+#include "rig/sim/avr_emulator.hpp"
 
 namespace pneuma::rig::testing {
 

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "netft_link.hpp"
+#include "rig/netft_link.hpp"
 #include "rig_protocol.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "calibration.hpp"
+#include "rig/calibration.hpp"
 #include "graph_fixture.hpp"
 
 namespace pneuma::rig {

@@ -9,7 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "calibration.hpp"
+#include "rig/calibration.hpp"
 #include "firmware_harness.hpp"
 
 namespace pneuma::rig::testing {

@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "netft_link.hpp"
+#include "rig/netft_link.hpp"
 
 namespace pneuma::rig {
 namespace {

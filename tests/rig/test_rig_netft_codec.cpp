@@ -1,7 +1,7 @@
 // The RDT codec of rig.ati_netft (netft_rdt.cpp).
 #include <gtest/gtest.h>
 
-#include "netft_link.hpp"
+#include "rig/netft_link.hpp"
 
 namespace pneuma::rig {
 namespace {

@@ -12,8 +12,8 @@
 #include "firmware_harness.hpp"
 #include "graph_fixture.hpp"
 #include "paced_run.hpp"
-#include "serial_link.hpp"
-#include "sim/emulated_rig.hpp"
+#include "rig/serial_link.hpp"
+#include "rig/sim/emulated_rig.hpp"
 #include "version1_rig.hpp"
 
 namespace pneuma::rig {

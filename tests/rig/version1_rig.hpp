@@ -12,7 +12,7 @@
 #include <thread>
 
 #include "rig_protocol.h"
-#include "sim/pty.hpp"
+#include "rig/sim/pty.hpp"
 
 namespace pneuma::rig::testing {
 

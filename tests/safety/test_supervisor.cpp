@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "supervisor.hpp"
+#include "safety/supervisor.hpp"
 
 namespace sf = pneuma::safety;
 using sf::Reason;

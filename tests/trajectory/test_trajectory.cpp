@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "shapes.hpp"
+#include "trajectory/shapes.hpp"
 
 namespace tr = pneuma::trajectory;
 constexpr double kPi = std::numbers::pi;

@@ -10,13 +10,13 @@
 #include <cstdio>
 #include <string>
 
-#include "contact_judger.hpp"
+#include "impedance/contact_judger.hpp"
 #include "graph_fixture.hpp"
-#include "hammerstein_impedance.hpp"
-#include "psa_mfac.hpp"
+#include "impedance/hammerstein_impedance.hpp"
+#include "mfac/psa_mfac.hpp"
 #include "ratio_reporter.hpp"
-#include "shapes.hpp"
-#include "wrist_kinematics.hpp"
+#include "trajectory/shapes.hpp"
+#include "kinematics/wrist_kinematics.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // simavr glue for AvrEmulator (see the header).
-#include "sim/avr_emulator.hpp"
+#include "rig/sim/avr_emulator.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // EmulatedRig: pty plumbing and wall-clock pacing around AvrEmulator.
-#include "sim/emulated_rig.hpp"
+#include "rig/sim/emulated_rig.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/avr_emulator.hpp"
+#include "rig/sim/avr_emulator.hpp"
 
 namespace pneuma::rig {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <thread>
 
-#include "sim/avr_emulator.hpp"
-#include "sim/pty.hpp"
+#include "rig/sim/avr_emulator.hpp"
+#include "rig/sim/pty.hpp"
 
 namespace pneuma::rig {
 

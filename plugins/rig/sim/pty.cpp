@@ -1,4 +1,4 @@
-#include "sim/pty.hpp"
+#include "rig/sim/pty.hpp"
 
 #include <fcntl.h>
 #include <termios.h>
