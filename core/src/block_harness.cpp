@@ -177,25 +177,24 @@ BlockHarness& BlockHarness::fix(std::string_view input, int v, Where where) {
   return fix(input, static_cast<double>(v), where);
 }
 
-BlockHarness& BlockHarness::fix(std::string_view input, std::int64_t v, Where where) {
+template <class T>
+BlockHarness& BlockHarness::fix_scalar(std::string_view input, T v, const Where& where) {
   const PortInfo& in = input_port(input, where);
-  if (in.type.kind != Kind::integer)
-    fail(where, "type mismatch: " + who(inst_, in) + " is " + to_string(in.type) + " but the value is int64");
+  constexpr Kind kind = pneuma::detail::KindOf<T>::value;
+  if (in.type.kind != kind)
+    fail(where, "type mismatch: " + who(inst_, in) + " is " + to_string(in.type) + " but the value is " +
+                    to_string(PortType{kind, 1}));
   if (in.type.size != 1) fail(where, detail::constant_size_error(who(inst_, in), in.type, 1));
-  *input_slot<std::int64_t>(in) = v;
+  *input_slot<T>(in) = v;
   mark_fixed(in);
   return *this;
 }
 
-BlockHarness& BlockHarness::fix(std::string_view input, bool v, Where where) {
-  const PortInfo& in = input_port(input, where);
-  if (in.type.kind != Kind::boolean)
-    fail(where, "type mismatch: " + who(inst_, in) + " is " + to_string(in.type) + " but the value is bool");
-  if (in.type.size != 1) fail(where, detail::constant_size_error(who(inst_, in), in.type, 1));
-  *input_slot<bool>(in) = v;
-  mark_fixed(in);
-  return *this;
+BlockHarness& BlockHarness::fix(std::string_view input, std::int64_t v, Where where) {
+  return fix_scalar(input, v, where);
 }
+
+BlockHarness& BlockHarness::fix(std::string_view input, bool v, Where where) { return fix_scalar(input, v, where); }
 
 BlockHarness& BlockHarness::fix(std::string_view input, std::initializer_list<double> v, Where where) {
   return fix(input, std::span<const double>(v.begin(), v.size()), where);

@@ -112,6 +112,8 @@ class BlockHarness {
   const PortInfo& output_port(std::string_view name, const Where& where) const;
   template <class T>
   T* input_slot(const PortInfo& in);
+  template <class T>
+  BlockHarness& fix_scalar(std::string_view input, T v, const Where& where);
   [[noreturn]] void fail(const Where& where, std::string message) const;
   void mark_fixed(const PortInfo& in);
 
