@@ -13,9 +13,9 @@
 // settings.length_scale units (converted once, ElementParams::in_length_unit).
 #pragma once
 
+#include "impedance/reference_law.hpp"
+#include "impedance/step_result.hpp"
 #include "pneuma/model/linear_element.hpp"
-#include "reference_law.hpp"
-#include "step_result.hpp"
 
 namespace pneuma::impedance {
 

@@ -3,7 +3,7 @@
 
 #include <Eigen/Dense>
 
-#include "lyapunov.hpp"
+#include "impedance/lyapunov.hpp"
 #include "pneuma/model/linear_element.hpp"
 
 namespace imp = pneuma::impedance;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "graph_fixture.hpp"
-#include "hammerstein_impedance.hpp"
+#include "impedance/hammerstein_impedance.hpp"
 #include "pneuma/ident/hammerstein_fit.hpp"
 #include "pneuma/model/hammerstein.hpp"
 
