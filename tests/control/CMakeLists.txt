@@ -2,7 +2,7 @@
 # loop are tested in tests/NAME/ (mfac, kinematics, trajectory, safety). Then graph-level
 # tests across plugins (blocks + plant).
 pneuma_add_test(test_control
-  SOURCES test_lyapunov.cpp test_linear_element.cpp test_hammerstein_law.cpp test_adaptive_law.cpp test_impedance.cpp
+  SOURCES test_lyapunov.cpp test_hammerstein_law.cpp test_adaptive_law.cpp test_impedance.cpp
           test_judger.cpp
   LIBS pneuma_impedance_model
   LABELS control)

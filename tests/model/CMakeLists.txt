@@ -1,7 +1,7 @@
 # The domain model (model/): the equations against the paper, its derivatives against
 # finite differences, and the model identification fits dropped into the controller.
 pneuma_add_test(test_model
-  SOURCES test_model_element.cpp test_model_environment.cpp
+  SOURCES test_model_element.cpp test_model_environment.cpp test_model_linear_element.cpp
   LIBS pneuma_model_hammerstein
   LABELS model)
 
