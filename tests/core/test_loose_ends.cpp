@@ -2,7 +2,8 @@
 // `pneuma help COMMAND` printed the top usage; `--version` was a literal; `reproduce`
 // with no matching case exited 2 (usage); the events CSV turned '"' into '\'' (and a
 // reader split a detail at its commas); the statistics JSON escaped nothing and printed
-// six digits; `blocks` had no JSON; a log whose close failed was reported as fine.
+// six digits; `blocks` had no JSON; a log whose close failed was reported as fine;
+// `--stats` on a simulated run was ignored.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -54,6 +55,17 @@ TEST(LooseEnds, VersionIsTheProjects) {
   const auto r = pneuma_cmd("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.out, std::string("pneuma ") + PNEUMA_PROJECT_VERSION + "\n");
+}
+
+// A simulated run has no timing to report: --stats without --pace or --realtime was
+// silently ignored (no file, exit 0); now it is a usage error that says so.
+TEST(LooseEnds, StatsWithoutPacingIsAUsageError) {
+  const fs::path d = pneuma::testing::scratch_dir("stats_unpaced");
+  const std::string g = std::string(PNEUMA_SOURCE_DIR) + "/configs/examples/demo.yaml";
+  const auto r = pneuma_cmd("run " + g + " -q --duration 10ms --stats " + (d / "s.json").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--stats needs --pace or --realtime"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "s.json"));
 }
 
 TEST(LooseEnds, ReproduceWithNoMatchingCaseIsAnErrorWithAMessage) {
