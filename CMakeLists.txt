@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(pneuma VERSION 0.1.0 LANGUAGES CXX)
+project(pneuma VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,6 +53,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/identification/CMakeLists.txt AND NOT "identific
   add_subdirectory(identification)
 endif()
 add_subdirectory(tools)
+include(cmake/PneumaInstall.cmake)  # cmake --install, find_package(pneuma), cpack -G DEB
 if(PNEUMA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

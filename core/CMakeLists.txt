@@ -1,6 +1,8 @@
 # pneuma_api: the headers a plugin sees (block, ports, plugin export, random numbers).
 add_library(pneuma_api INTERFACE)
-target_include_directories(pneuma_api INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(pneuma::api ALIAS pneuma_api)  # the name plugins use in and out of the tree
+target_include_directories(pneuma_api INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(pneuma_api INTERFACE Boost::headers)
 # The plugin interface digest: any change to the headers a plugin sees changes it, so a
 # plugin built against other headers is refused instead of crashing (plugin.hpp).
@@ -14,7 +16,16 @@ endforeach()
 string(SHA256 api_digest "${api_text}")
 string(SUBSTRING ${api_digest} 0 16 api_digest)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${api_headers})
-target_compile_definitions(pneuma_api INTERFACE PNEUMA_API_DIGEST="${api_digest}")
+# The version is part of the interface hash too, and is named with the compiler when
+# the loader refuses a plugin built against another pneuma (plugin.hpp).
+target_compile_definitions(pneuma_api INTERFACE PNEUMA_API_DIGEST="${api_digest}"
+  PNEUMA_BUILD_VERSION="${PROJECT_VERSION}")
+set(PNEUMA_API_DIGEST ${api_digest} PARENT_SCOPE)
+# Installed: the plugin API headers only (pneuma/*.hpp, not pneuma/core/), exported as
+# pneuma::api for find_package(pneuma) (cmake/PneumaInstall.cmake).
+install(FILES ${api_headers} DESTINATION include/pneuma COMPONENT dev)
+set_target_properties(pneuma_api PROPERTIES EXPORT_NAME api)
+install(TARGETS pneuma_api EXPORT pneumaTargets)
 
 # pneuma_core: graph loading, validation, scheduling, plugins, logging, running.
 add_library(pneuma_core STATIC

@@ -346,7 +346,7 @@ class GraphBuilder {
 };
 
 std::unique_ptr<Graph> Graph::build(GraphSpec spec, Diagnostics& diags) {
-  PluginLoader loader(spec.plugin_paths);  // declared first: unloads after the graph is gone
+  PluginLoader loader(spec.cli_plugin_paths, spec.plugin_paths);  // declared first: unloads after the graph is gone
   std::unique_ptr<Graph> g(new Graph());
   g->spec_ = std::move(spec);
   GraphBuilder b(*g, diags);

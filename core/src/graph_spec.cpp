@@ -336,7 +336,7 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
         g.plugin_paths.push_back(p.is_relative() && !g.dir.empty() ? (fs::path(g.dir) / p).string() : p.string());
       }
   }
-  for (const auto& p : opts.plugin_paths) g.plugin_paths.push_back(p);
+  g.cli_plugin_paths = opts.plugin_paths;
   if (YNode* b = root.find("blocks")) {
     if (!b->is_map()) diags.error(b->loc, "'blocks' expects a map of NAME: {type, params, inputs}");
     else {

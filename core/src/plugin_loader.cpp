@@ -68,6 +68,8 @@ void* open_library(const std::string& path) {
   throw std::runtime_error("cannot load plugin '" + path + "': " + (e ? e : "unknown dlopen error"));
 }
 
+std::string this_build() { return std::string("pneuma ") + PNEUMA_BUILD_VERSION + " with " + PNEUMA_COMPILER; }
+
 }  // namespace
 
 std::unique_ptr<PluginLibrary> PluginLibrary::load(const std::string& path) {
@@ -92,14 +94,19 @@ std::unique_ptr<PluginLibrary> PluginLibrary::load(const std::string& path) {
   if (e == nullptr) throw std::runtime_error("plugin '" + path + "' returned no entry record");
   if (e->abi_version != PNEUMA_ABI_VERSION) {
     std::ostringstream os;
-    os << "plugin ABI mismatch: '" << path << "' was built for ABI version " << e->abi_version
-       << ", this pneuma has ABI version " << PNEUMA_ABI_VERSION << "; rebuild the plugin";
+    os << "plugin ABI mismatch: '" << path << "' was built for ABI version " << e->abi_version << ", this pneuma ("
+       << this_build() << ") has ABI version " << PNEUMA_ABI_VERSION
+       << "; rebuild the plugin against this pneuma (find_package(pneuma " << PNEUMA_BUILD_VERSION << "))";
     throw std::runtime_error(os.str());
   }
   if (e->interface_hash != interface_hash()) {
+    // same ABI version: the record's build fields are there to read
     std::ostringstream os;
-    os << "plugin interface mismatch: '" << path << "' has interface hash " << std::hex << e->interface_hash
-       << ", expected " << interface_hash() << " (built with another compiler or pneuma headers); rebuild it";
+    os << "plugin interface mismatch: '" << path << "' was built against pneuma "
+       << (e->pneuma_version ? e->pneuma_version : "?") << " with " << (e->compiler ? e->compiler : "?")
+       << " (interface hash " << std::hex << e->interface_hash << "), this is " << this_build() << " (interface hash "
+       << interface_hash() << "); rebuild the plugin against this pneuma (find_package(pneuma " << PNEUMA_BUILD_VERSION
+       << ") with the same compiler)";
     throw std::runtime_error(os.str());
   }
   p->name_ = e->name ? e->name : "";
@@ -110,20 +117,29 @@ std::unique_ptr<PluginLibrary> PluginLibrary::load(const std::string& path) {
   return p;
 }
 
-PluginLoader::PluginLoader(std::vector<std::string> search_paths) : paths_(std::move(search_paths)) {
+PluginLoader::PluginLoader(std::vector<std::string> command_line, std::vector<std::string> graph) {
+  for (auto& d : command_line) dirs_.push_back({std::move(d), "--plugin-path"});
   if (const char* env = std::getenv("PNEUMA_PLUGIN_PATH")) {
     std::string s = env;
     std::size_t start = 0;
     while (start <= s.size()) {
       std::size_t end = s.find(':', start);
       if (end == std::string::npos) end = s.size();
-      if (end > start) paths_.push_back(s.substr(start, end - start));
+      if (end > start) dirs_.push_back({s.substr(start, end - start), "PNEUMA_PLUGIN_PATH"});
       start = end + 1;
     }
   }
+  for (auto& d : graph) dirs_.push_back({std::move(d), "graph plugin_paths"});
+  // Beside the running executable, so that a moved prefix still finds its plugins:
+  // <prefix>/bin/pneuma → <prefix>/lib/pneuma/plugins; build/bin/pneuma → build/plugins.
   std::error_code ec;
   auto exe = boost::dll::program_location(ec);
-  if (!ec) paths_.push_back((fs::path(exe.string()).parent_path().parent_path() / "plugins").string());
+  if (!ec) {
+    const fs::path root = fs::path(exe.string()).parent_path().parent_path();
+    dirs_.push_back({(root / "lib" / "pneuma" / "plugins").string(), "installed"});
+    dirs_.push_back({(root / "plugins").string(), "build tree"});
+  }
+  for (const auto& d : dirs_) paths_.push_back(d.path);
 }
 
 std::optional<std::string> PluginLoader::locate(const std::string& lib) const {
@@ -142,7 +158,7 @@ PluginLibrary& PluginLoader::get(const std::string& lib) {
     std::string where;
     for (const auto& d : paths_) where += (where.empty() ? "" : ", ") + d;
     throw std::runtime_error("missing plugin file: no pneuma_" + lib + ".so in the plugin search path (" + where +
-                             "); add its folder to plugin_paths or PNEUMA_PLUGIN_PATH");
+                             "); add its folder with --plugin-path, PNEUMA_PLUGIN_PATH or the graph's plugin_paths");
   }
   auto loaded = PluginLibrary::load(*path);
   auto& ref = *loaded;

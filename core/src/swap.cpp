@@ -136,7 +136,7 @@ std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const st
     } else if (auto l = libs_.find(lib_name); l != libs_.end()) {
       lib = l->second.get();
     } else {
-      PluginLoader loader(spec_.plugin_paths);
+      PluginLoader loader(spec_.cli_plugin_paths, spec_.plugin_paths);
       PluginLibrary& got = loader.get(lib_name);
       lib = &got;
       plan->library = std::move(loader.loaded().begin()->second);

@@ -9,6 +9,7 @@
 
 #include "graph_fixture.hpp"
 #include "alloc_counter.hpp"
+#include "swap_checks.hpp"
 #include "pneuma/core/swap.hpp"
 
 namespace fs = std::filesystem;
@@ -70,19 +71,7 @@ swaps:
   ASSERT_GT(f.size(), k + 500);
   ASSERT_EQ(run.column("judge.contact")[k], 1.0);  // the swap happens in contact
   ASSERT_LT(f[k], 2.5);                            // before the force has settled
-  // "no step larger than the controller's normal per-tick change": the largest change of
-  // F and of Δx' in the 20 ticks before the swap, against the ticks around it
-  double f_normal = 0, dx_normal = 0, f_swap = 0, dx_swap = 0;
-  for (std::size_t i = k - 20; i < k; ++i) {
-    f_normal = std::max(f_normal, std::abs(f[i] - f[i - 1]));
-    dx_normal = std::max(dx_normal, std::abs(dx[i] - dx[i - 1]));
-  }
-  for (std::size_t i = k; i < k + 5; ++i) {
-    f_swap = std::max(f_swap, std::abs(f[i] - f[i - 1]));
-    dx_swap = std::max(dx_swap, std::abs(dx[i] - dx[i - 1]));
-  }
-  EXPECT_LE(f_swap, f_normal) << "force step at the swap " << f_swap << " N vs " << f_normal << " N";
-  EXPECT_LE(dx_swap, dx_normal) << "Δx' step at the swap " << dx_swap << " m vs " << dx_normal << " m";
+  pneuma::testing::expect_bumpless(f, dx, k);
   EXPECT_NEAR(f[k + 400], 3.0, 0.05);  // and the HA controller holds F_r afterwards
 }
 

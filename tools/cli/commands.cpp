@@ -2,6 +2,7 @@
 #include "cli_common.hpp"
 
 #include <boost/program_options.hpp>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -10,6 +11,7 @@
 #include "pneuma/core/graph.hpp"
 #include "pneuma/core/runner.hpp"
 #include "pneuma/core/units.hpp"
+#include "pneuma/core/version.hpp"
 
 namespace po = boost::program_options;
 
@@ -86,18 +88,49 @@ int cmd_check(const Args& args) {
   return 0;
 }
 
+// `pneuma blocks --paths`: the folders in search order, numbered, with their origin.
+static void print_search_path(std::ostream& os, const PluginLoader& loader) {
+  os << "plugin search path of pneuma " << kVersion << " (" << PNEUMA_COMPILER << "), first match wins:\n";
+  int i = 0;
+  for (const auto& d : loader.search_dirs()) {
+    std::error_code ec;
+    const bool there = std::filesystem::is_directory(d.path, ec);
+    os << "  " << ++i << ". " << d.path << "  (" << d.origin << (there ? "" : ", missing") << ")\n";
+  }
+}
+
 int cmd_blocks(const Args& args) {
-  const char* usage = "usage: pneuma blocks [TYPE | LIBRARY] [--plugin-path DIR]... [--json]";
+  const char* usage =
+      "usage: pneuma blocks [TYPE | LIBRARY] [--plugin-path DIR]... [--graph GRAPH] [--json]\n"
+      "       pneuma blocks --paths [--plugin-path DIR]... [--graph GRAPH]\n"
+      "plugins are looked for, first match wins, in: --plugin-path, $PNEUMA_PLUGIN_PATH, the graph's\n"
+      "plugin_paths (relative to the graph file), <prefix>/lib/pneuma/plugins beside the running\n"
+      "executable, and build/plugins for a build tree";
   po::options_description o("options");
   o.add_options()("type", po::value<std::string>(), "LIBRARY.TYPE or LIBRARY to describe (default: all)")(
       "plugin-path", po::value<std::vector<std::string>>()->composing(), "extra folder to look for plugins in")(
+      "graph", po::value<std::string>(), "also search the plugin_paths of this graph")(
+      "paths", "print the plugin search path in order, with where each folder comes from")(
       "json", "print a JSON array of the types (ports, units, parameters, defaults, ranges)");
   auto p = parse(args, o, "type", usage);
   if (!p) return 2;
   if (p->help) return 0;
-  std::vector<std::string> paths;
+  std::vector<std::string> paths, graph_paths;
   if (p->vm.count("plugin-path")) paths = p->vm["plugin-path"].as<std::vector<std::string>>();
-  PluginLoader loader(paths);
+  if (p->vm.count("graph")) {
+    Diagnostics d;
+    const GraphSpec spec = read_graph_file(p->vm["graph"].as<std::string>(), {}, d);
+    if (!d.empty()) {
+      d.print(std::cerr);
+      return 1;
+    }
+    graph_paths = spec.plugin_paths;
+  }
+  PluginLoader loader(paths, graph_paths);
+  if (p->vm.count("paths")) {
+    print_search_path(std::cout, loader);
+    return 0;
+  }
   std::vector<std::string> errors;
   auto libs = loader.load_all(&errors);
   for (const auto& e : errors) std::cerr << "pneuma blocks: warning: " << e << "\n";

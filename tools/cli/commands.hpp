@@ -16,6 +16,7 @@ int cmd_graph(const Args& args);
 int cmd_swap(const Args& args);
 int cmd_set(const Args& args);
 int cmd_status(const Args& args);
+int cmd_new_plugin(const Args& args);  ///< cmd_new_plugin.cpp
 int cmd_reproduce(const Args& args);  ///< tools/reproduce
 int cmd_identify(const Args& args);   ///< identification/
 

@@ -16,6 +16,7 @@ const char* kUsage =
     "  swap BLOCK TYPE --socket S   hot-swap a block of a running graph\n"
     "  set BLOCK.PARAM=V... --socket S  change parameters of a running graph\n"
     "  status --socket S            blocks, libraries, tick counters of a running graph\n"
+    "  new-plugin NAME [--dir D]    write an out-of-tree plugin project that builds as it is\n"
 #ifdef PNEUMA_HAVE_REPRODUCE
     "  reproduce      run the paper's cases, write figures, metrics.csv and REPORT.md\n"
 #endif
@@ -31,7 +32,7 @@ Command find_command(const std::string& name) {
   using namespace pneuma::cli;
   static const std::pair<const char*, Command> kCommands[] = {
       {"run", cmd_run},       {"check", cmd_check}, {"blocks", cmd_blocks}, {"graph", cmd_graph},
-      {"swap", cmd_swap},     {"set", cmd_set},     {"status", cmd_status},
+      {"swap", cmd_swap},     {"set", cmd_set},     {"status", cmd_status}, {"new-plugin", cmd_new_plugin},
 #ifdef PNEUMA_HAVE_REPRODUCE
       {"reproduce", cmd_reproduce},
 #endif

@@ -62,7 +62,8 @@ struct GraphSpec {
   std::optional<std::int64_t> duration_ns;
   Location duration_loc;
   std::uint64_t seed = 0;
-  std::vector<std::string> plugin_paths;
+  std::vector<std::string> plugin_paths;      ///< the graph's `plugin_paths:`, resolved against `dir`
+  std::vector<std::string> cli_plugin_paths;  ///< LoadOptions::plugin_paths (--plugin-path), searched first
   std::vector<BlockSpec> blocks;
   LogSpec log;
   bool nan_is_fault = true;  ///< `on_nan: fault | ignore`

@@ -1,7 +1,9 @@
-// Finds and loads plugin libraries (Boost.DLL). A block type "LIB.TYPE" lives in
-// pneuma_LIB.so, looked for in the graph's plugin_paths, then $PNEUMA_PLUGIN_PATH, then
-// the plugins/ folder beside the executable's bin/. The library's entry record is
-// checked (ABI version, interface hash) before its registration function runs.
+// Finds and loads plugin libraries. A block type "LIB.TYPE" lives in pneuma_LIB.so,
+// looked for, first match wins, in: --plugin-path folders, $PNEUMA_PLUGIN_PATH (':'
+// separated), the graph's plugin_paths (relative to the graph file), the installed
+// <prefix>/lib/pneuma/plugins and the build tree's build/plugins, both found from the
+// running executable (`pneuma blocks --paths` prints the list). The library's entry
+// record is checked (ABI version, interface hash) before its registration function runs.
 #pragma once
 
 #include <map>
@@ -38,12 +40,22 @@ class PluginLibrary {
   std::vector<BlockType> types_;  // destroyed before impl_ unloads the code
 };
 
+/// One folder of the search list and where it came from ("--plugin-path",
+/// "PNEUMA_PLUGIN_PATH", "graph plugin_paths", "installed", "build tree").
+struct SearchDir {
+  std::string path;
+  std::string origin;
+};
+
 class PluginLoader {
  public:
-  explicit PluginLoader(std::vector<std::string> search_paths = {});
+  /// `command_line`: --plugin-path folders (before the environment); `graph`: the
+  /// graph's plugin_paths, already resolved against the graph's folder (after it).
+  explicit PluginLoader(std::vector<std::string> command_line = {}, std::vector<std::string> graph = {});
 
-  /// The full search list: explicit paths, $PNEUMA_PLUGIN_PATH, <exe>/../plugins.
+  /// The full search list in order (see the file comment).
   const std::vector<std::string>& search_paths() const { return paths_; }
+  const std::vector<SearchDir>& search_dirs() const { return dirs_; }
   /// Path of pneuma_LIB.so, or nullopt.
   std::optional<std::string> locate(const std::string& lib) const;
   /// Loads (once) library `lib`; throws std::runtime_error when missing or invalid.
@@ -56,6 +68,7 @@ class PluginLoader {
   std::map<std::string, std::unique_ptr<PluginLibrary>>& loaded() { return libs_; }
 
  private:
+  std::vector<SearchDir> dirs_;
   std::vector<std::string> paths_;
   std::map<std::string, std::unique_ptr<PluginLibrary>> libs_;
 };

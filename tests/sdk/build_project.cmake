@@ -1,0 +1,48 @@
+# cmake -DSOURCE=<project> -DBINARY=<build dir> -DPREFIX=<pneuma prefix> [-DCXX=<compiler>]
+#       [-DTARGET=<target>] [-DTEST=ON] [-DINSTALL=ON] [-DFORBIDDEN=<path;...>] -P build_project.cmake
+# Configures and builds a separate CMake project that sees pneuma only through PREFIX
+# (CMAKE_PREFIX_PATH, no package registry), optionally runs its tests and installs it
+# into PREFIX, and fails if any FORBIDDEN path (pneuma's source or build tree) shows up
+# in its compile commands or cache.
+file(REMOVE_RECURSE ${BINARY})
+set(args -S ${SOURCE} -B ${BINARY} -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+  -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DCMAKE_BUILD_TYPE=Release)
+if(CXX)
+  list(APPEND args -DCMAKE_CXX_COMPILER=${CXX})
+endif()
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(last_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+set(ENV{CCACHE_DISABLE} 1)  # a launcher from the environment is not what a user has
+unset(ENV{CMAKE_CXX_COMPILER_LAUNCHER})
+run("configure" ${CMAKE_COMMAND} ${args})
+if(TARGET)
+  run("build" ${CMAKE_COMMAND} --build ${BINARY} -j2 --target ${TARGET})
+else()
+  run("build" ${CMAKE_COMMAND} --build ${BINARY} -j2)
+endif()
+file(READ ${BINARY}/CMakeCache.txt cache)
+file(READ ${BINARY}/compile_commands.json commands)
+string(FIND "${cache}" "pneuma_DIR:PATH=${PREFIX}/lib/cmake/pneuma" at)
+if(at LESS 0)
+  message(FATAL_ERROR "the project did not find pneuma in ${PREFIX}:\n${cache}")
+endif()
+foreach(f IN LISTS FORBIDDEN)
+  foreach(text IN ITEMS "${cache}" "${commands}")
+    string(FIND "${text}" "${f}" at)
+    if(at GREATER_EQUAL 0)
+      message(FATAL_ERROR "the out-of-tree build uses ${f}, a path of pneuma's own tree")
+    endif()
+  endforeach()
+endforeach()
+if(TEST)
+  run("ctest" ${CMAKE_CTEST_COMMAND} --test-dir ${BINARY} --output-on-failure)
+  message(STATUS "${last_output}")
+endif()
+if(INSTALL)
+  run("install" ${CMAKE_COMMAND} --install ${BINARY} --prefix ${PREFIX})
+endif()
