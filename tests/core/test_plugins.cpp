@@ -55,7 +55,9 @@ TEST(Plugins, ThrowingConfigureIsReportedWithTheException) {
 TEST(Plugins, AbiMismatchIsRefusedBeforeAnyFactoryRuns) {
   const std::string err = load_error(graph_with("badabi.counted"));
   EXPECT_NE(err.find("plugin ABI mismatch"), std::string::npos) << err;
-  EXPECT_NE(err.find("built for ABI version 999, this pneuma has ABI version 1"), std::string::npos) << err;
+  EXPECT_NE(err.find(std::string("built for ABI version 999, this pneuma (pneuma ") + PNEUMA_BUILD_VERSION + " with " +
+                     PNEUMA_COMPILER + ") has ABI version 2"),
+            std::string::npos) << err;
   EXPECT_NE(err.find(":5:"), std::string::npos) << err;  // at the block's type
 }
 

@@ -100,12 +100,11 @@ TEST(Sdk, InstalledBlocksListsTheUsersBlockAndTheSearchOrder) {
   const fs::path d = pneuma::testing::scratch_dir("sdk_paths");
   fs::create_directories(d / "g" / "mine");
   std::ofstream(d / "g" / "graph.yaml") << "tick: 1ms\nplugin_paths: [mine]\nblocks:\n  c: {type: basic.constant}\n";
-  struct {
-    std::string out;
-  } p{shell("PNEUMA_PLUGIN_PATH=" + (d / "env1").string() + ":" + (d / "env2").string() + " " + kExe +
-            " blocks --paths --plugin-path " + (d / "cli").string() + " --graph " + (d / "g/graph.yaml").string())};
+  const std::string paths =
+      shell("PNEUMA_PLUGIN_PATH=" + (d / "env1").string() + ":" + (d / "env2").string() + " " + kExe +
+            " blocks --paths --plugin-path " + (d / "cli").string() + " --graph " + (d / "g/graph.yaml").string());
   const std::string expected = "plugin search path of pneuma " + kVersion;
-  EXPECT_EQ(p.out.rfind(expected, 0), 0u) << p.out;
+  EXPECT_EQ(paths.rfind(expected, 0), 0u) << paths;
   const std::vector<std::string> order = {
       "1. " + (d / "cli").string() + "  (--plugin-path, missing)",
       "2. " + (d / "env1").string() + "  (PNEUMA_PLUGIN_PATH, missing)",
@@ -115,8 +114,8 @@ TEST(Sdk, InstalledBlocksListsTheUsersBlockAndTheSearchOrder) {
       "6. " + (kPrefix / "plugins").string() + "  (build tree, missing)"};
   std::size_t at = 0;
   for (const auto& line : order) {
-    const std::size_t next = p.out.find(line, at);
-    ASSERT_NE(next, std::string::npos) << "missing or out of order: " << line << "\n" << p.out;
+    const std::size_t next = paths.find(line, at);
+    ASSERT_NE(next, std::string::npos) << "missing or out of order: " << line << "\n" << paths;
     at = next;
   }
 }
