@@ -95,7 +95,11 @@ TEST(RigSerial, ReconnectsWhenThePortAppearsAndAfterItDrops) {
 
 // The experiment's square wave (configs/plant/open_loop_square.yaml's input) through the
 // valve PWM and the safety supervisor to rig.serial on the emulated firmware, paced to
-// the wall clock: the pins the firmware reports follow the commanded valves.
+// the wall clock: the pins the firmware reports follow the commanded valves. The
+// supervisor's staleness limit is 250 ms here, not the rig graphs' 50 ms: on a loaded
+// machine the emulator can miss 50 ms of wall time, the supervisor then (rightly) trips
+// and the valves stop switching, which is not what this test is about; the staleness
+// trip has tests of its own (tests/safety).
 TEST(RigSerial, SquareWaveGraphOnTheEmulatedRig) {
   auto g = pneuma::testing::load_yaml(R"(
 tick: 1ms
@@ -106,7 +110,7 @@ blocks:
   pwm: {type: valve_pwm.pwm, params: {period: 40ms, min_pulse: 10ms}, inputs: {duty: map.duty}}
   sup:
     type: safety.supervisor
-    params: {force_limit: 1000N, stale_ticks: 50, sensor_size: 1}
+    params: {force_limit: 1000N, stale_ticks: 250, sensor_size: 1}
     inputs: {valves: pwm.valves, force: 0, theta: rig.theta, sensor: rig.heartbeat, monitor: rig.theta, reset: false}
   rig: {type: rig.serial, params: {port: simavr}, inputs: {valves: sup.valves}}
 log: {signals: [sup.valves, sup.tripped, rig.applied, rig.link_ok, rig.age, rig.errors, rig.rtt, rig.wrench]}
