@@ -182,4 +182,11 @@ std::vector<Diagnostic> check_file(const std::string& path, LoadOptions o) {
   }
 }
 
+std::unique_ptr<Graph> servo_in_contact() {
+  auto g = Graph::from_file(std::string(PNEUMA_SOURCE_DIR) + "/configs/control/servo_conventional.yaml", test_options());
+  g->activate();
+  for (int i = 0; i < 1500; ++i) g->tick();
+  return g;
+}
+
 }  // namespace pneuma::testing

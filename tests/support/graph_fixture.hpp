@@ -37,6 +37,9 @@ LoadOptions test_options(LoadOptions o = {});
 
 /// Loads a graph from text; throws GraphError listing the diagnostics.
 std::unique_ptr<Graph> load_yaml(const std::string& text, LoadOptions o = {});
+/// configs/control/servo_conventional.yaml activated and run 1500 ticks, into contact: the
+/// graph the swap tests and bench_swap replace its impedance controller in.
+std::unique_ptr<Graph> servo_in_contact();
 
 /// Loads and runs `text` for its duration (or `seconds` when > 0), logging what its
 /// log section names (default: every output).

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -174,24 +175,12 @@ TEST(Swap, RefusedDuringASafetyTrip) {
 
 }  // namespace
 
-namespace {
-
-std::unique_ptr<pneuma::Graph> servo_in_contact() {
-  auto g = pneuma::Graph::from_file(std::string(PNEUMA_SOURCE_DIR) + "/configs/control/servo_conventional.yaml",
-                                    pneuma::testing::test_options());
-  g->activate();
-  for (int i = 0; i < 1500; ++i) g->tick();
-  return g;
-}
-
-}  // namespace
-
 // What the stepping thread does with a live swap: warm the plan in the slack after a tick
 // (ControlServer::after_tick), commit at the boundary, tick. None of it allocates, and the
 // warming changes nothing: the log is the same to the bit with and without it.
 TEST(Swap, WarmCommitAndTickAllocateNothingAndWarmingChangesNothing) {
-  auto warmed = servo_in_contact();
-  auto plain = servo_in_contact();
+  auto warmed = pneuma::testing::servo_in_contact();
+  auto plain = pneuma::testing::servo_in_contact();
   YNode none;
   none.type = YNode::Type::map;
   Diagnostics d;
@@ -216,12 +205,7 @@ TEST(Swap, WarmCommitAndTickAllocateNothingAndWarmingChangesNothing) {
   ASSERT_EQ(bw.size(), bp.size());
   for (std::size_t b = 0; b < bw.size(); ++b)
     for (const auto& e : bw[b].block->state_entries())
-      EXPECT_EQ(std::vector<double>(e.values.begin(), e.values.end()),
-                [&] {
-                  const auto v = bp[b].block->state(e.name);
-                  return std::vector<double>(v.begin(), v.end());
-                }())
-          << bw[b].name << "." << e.name;
+      EXPECT_TRUE(std::ranges::equal(e.values, bp[b].block->state(e.name))) << bw[b].name << "." << e.name;
   warmed->retire(std::move(pw));
   plain->retire(std::move(pp));
 }

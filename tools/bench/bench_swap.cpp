@@ -19,16 +19,8 @@ namespace {
 
 using clk = std::chrono::steady_clock;
 
-std::unique_ptr<pneuma::Graph> servo_graph() {
-  auto g = pneuma::Graph::from_file(std::string(PNEUMA_SOURCE_DIR) + "/configs/control/servo_conventional.yaml",
-                                    pneuma::testing::test_options());
-  g->activate();
-  for (int i = 0; i < 1500; ++i) g->tick();  // in contact
-  return g;
-}
-
 void BM_Tick(benchmark::State& state) {
-  auto g = servo_graph();
+  auto g = pneuma::testing::servo_in_contact();
   for (auto _ : state) {
     const auto t0 = clk::now();
     g->tick();
@@ -37,7 +29,7 @@ void BM_Tick(benchmark::State& state) {
 }
 
 void swap_ticks(benchmark::State& state, bool warm) {
-  auto g = servo_graph();
+  auto g = pneuma::testing::servo_in_contact();
   pneuma::Diagnostics d;
   // the first swap is conventional → HA; then HA → HA with another rate scale (a live
   // parameter change); HA → conventional is refused (HA has an extra output, alpha)
