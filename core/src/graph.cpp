@@ -39,7 +39,7 @@ void Graph::activate() {
   for (std::size_t k = 0; k < exec_.size(); ++k) {
     const auto& inst = blocks_[schedule_[k]];
     exec_[k].countdown = inst.offset_ticks + 1;
-    exec_[k].due = false;
+    exec_[k].due = single_rate_;  // a single-rate tick does not touch the flags
   }
   active_ = true;
 }

@@ -83,6 +83,7 @@ class GraphBuilder {
       g_.exec_.push_back({inst.block.get(), inst.period_ticks, inst.offset_ticks + 1, false});
       if (inst.uses_update) g_.update_idx_.push_back(k);
     }
+    g_.single_rate_ = std::all_of(g_.exec_.begin(), g_.exec_.end(), [](const Graph::Exec& e) { return e.period == 1; });
     for (auto& [name, lib] : loader.loaded()) g_.libs_.emplace(name, std::move(lib));
     loader.loaded().clear();
     // scheduled swaps: prepared now, so that their errors are load errors

@@ -2,11 +2,8 @@
 // and the common ports. Ports carry SI (m, N); x_p, x and x_r are arc lengths s = R θ
 // per axis [s_X, s_Y] (DESIGN.md §4.10, from kinematics.forward); the contact acts
 // along one axis, the other passes x_r = x_p through.
-// Leaving contact (working mode): eq. 7 switches x_r from x − Δx' to x_p, which after a
-// surface was lost (the judger's F_r = 0 release) can lie far beyond it; x_r then returns
-// to the plan at no more than exit_speed (bumpless transfer), so that a surface that is
-// still there is met at that speed rather than under a position step. After an ordinary
-// exit (the plan retreating) the gap is a fraction of a millimetre and closes in a few ms.
+// Leaving contact (working mode): x_r returns to the plan at no more than exit_speed
+// (impedance/exit_blend.hpp).
 #pragma once
 
 #include <algorithm>
@@ -16,6 +13,7 @@
 #include <string>
 
 #include "pneuma/block.hpp"
+#include "impedance/exit_blend.hpp"
 #include "impedance/reference_law.hpp"
 #include "impedance/step_result.hpp"
 
@@ -26,9 +24,7 @@ struct ImpedancePorts {
   Input<bool> contact;
   Output<double> x_r, dx, force_error;
   int axis = 1;
-  double exit_step_m = 0.0;  ///< exit_speed · period; 0: x_r = x_p at once (mode paper)
-  /// [offset of x_r from x_p (m), in contact last tick, x_r last tick (m)]: the exit blend
-  std::array<double, 3> exit{};
+  ExitBlend exit;  ///< step_m = exit_speed · period; 0: x_r = x_p at once (mode paper)
 
   void declare(Config& c) {
     c.input("x_p", x_p, {.size = 2, .unit = "m", .doc = "planned arc lengths [s_X, s_Y] (R θ_p)"});
@@ -39,20 +35,11 @@ struct ImpedancePorts {
     c.output("x_r", x_r, {.size = 2, .unit = "m", .doc = "reference arc lengths for the inner loop"});
     c.output("dx", dx, {.unit = "m", .doc = "position correction Δx' along the contact axis"});
     c.output("force_error", force_error, {.unit = "N", .doc = "F_e = F − F_r"});
-    c.state("exit_blend", exit, "x_r − x_p after contact (m), in contact last tick, x_r last tick (m)");
+    c.state("exit_blend", exit.state, "x_r − x_p after contact (m), in contact last tick, x_r last tick (m)");
   }
-  void reset() noexcept { exit.fill(0.0); }
+  void reset() noexcept { exit.reset(); }
   void write(const StepResult& r, bool in_contact) noexcept {
-    double xr = r.x_r;
-    if (in_contact || exit_step_m <= 0.0) {
-      exit[0] = 0.0;
-    } else {
-      if (exit[1] != 0.0) exit[0] = exit[2] - r.x_r;  // the jump eq. 7 makes at the exit
-      exit[0] -= std::clamp(exit[0], -exit_step_m, exit_step_m);
-      xr += exit[0];
-    }
-    exit[1] = in_contact ? 1.0 : 0.0;
-    exit[2] = xr;
+    const double xr = exit.apply(r.x_r, in_contact);
     x_r[0] = x_p[0];
     x_r[1] = x_p[1];
     x_r[axis] = xr;
@@ -79,7 +66,7 @@ inline ImpedanceSettings read_settings(Config& c, ImpedancePorts& ports, const c
   if (s.direction == 0.0) c.error("parameter 'direction' must be +1 or -1");
   const double exit_speed = c.real("exit_speed", {.def = 0.01, .unit = "m/s", .min = 0.0, .max = 10.0,
                                                   .doc = "working: how fast x_r may return to the plan after contact (0: at once)"});
-  ports.exit_step_m = s.mode == Mode::working ? exit_speed * c.period_s() : 0.0;
+  ports.exit.step_m = s.mode == Mode::working ? exit_speed * c.period_s() : 0.0;
   s.length_scale = c.choice("length_unit", {.def = default_unit, .choices = {"m", "mm"},
                                             .doc = "length unit of the internal arithmetic (ports stay SI)"}) == "mm"
                        ? 1000.0

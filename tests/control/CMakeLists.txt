@@ -13,6 +13,14 @@ pneuma_add_test(test_control_graph
   LIBS pneuma_testing
   LABELS control graph)
 
+# bench_control's hand-written chain computes what its graph computes (tools/bench).
+if(TARGET pneuma_kinematics_model AND TARGET pneuma_mfac_model AND TARGET pneuma_trajectory_model)
+  pneuma_add_test(test_bench_chain SOURCES test_bench_chain.cpp
+    LIBS pneuma_testing pneuma_impedance_model pneuma_kinematics_model pneuma_mfac_model pneuma_trajectory_model
+    LABELS control)
+  target_include_directories(test_bench_chain PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
+endif()
+
 # Acceptance on the ideal servo (plant.servo) and on the pneumatic wrist: need the plant,
 # sensors, valve_pwm and pneumatic plugins (and the reproduction's metrics).
 if(TARGET pneuma_plant)

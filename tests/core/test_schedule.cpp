@@ -95,3 +95,48 @@ TEST(Time, IsComputedFromTheTickCountNotAccumulated) {
 }
 
 }  // namespace
+
+namespace {
+
+// A graph whose blocks all run at every tick takes tick()'s path without rate-group
+// countdowns: every block is due at every tick, the schedule order holds, and a graph
+// with one slower block takes the counting path and keeps its phase.
+TEST(Schedule, SingleRateGraphRunsEveryBlockAtEveryTickWithoutCountdowns) {
+  auto g = load_yaml(R"(
+tick: 1ms
+blocks:
+  u:   {type: basic.ramp, params: {slope: 1000}}
+  d:   {type: basic.delay, inputs: {u: u.y}}
+  out: {type: basic.sum, params: {signs: "+-"}, inputs: {u1: u.y, u2: d.y}}
+)");
+  EXPECT_TRUE(g->single_rate());
+  g->activate();
+  std::string why;
+  const auto y = g->signals("out.y", why);
+  ASSERT_TRUE(y) << why;
+  for (int k = 0; k < 5; ++k) {
+    g->tick();
+    for (std::size_t b = 0; b < g->schedule().size(); ++b) EXPECT_TRUE(g->due(b));
+    // u(k) − u(k−1) = 1 after the first tick: the delay's update ran after every step
+    EXPECT_NEAR((*y)[0].read(), k == 0 ? 0.0 : 1.0, 1e-9) << "tick " << k;
+  }
+  EXPECT_EQ(g->ticks_done(), 5);
+
+  auto m = load_yaml(R"(
+tick: 1ms
+blocks:
+  u: {type: basic.ramp, params: {slope: 1000}}
+  h: {type: basic.gain, period: 2ms, offset: 1ms, inputs: {u: u.y}}
+)");
+  EXPECT_FALSE(m->single_rate());
+  m->activate();
+  const auto hy = m->signals("h.y", why);
+  ASSERT_TRUE(hy) << why;
+  for (int k = 0; k < 6; ++k) {
+    m->tick();
+    EXPECT_EQ(m->due(1), k % 2 == 1) << "tick " << k;
+    EXPECT_NEAR((*hy)[0].read(), k == 0 ? 0.0 : static_cast<double>(k % 2 == 1 ? k : k - 1), 1e-9) << "tick " << k;
+  }
+}
+
+}  // namespace

@@ -92,6 +92,15 @@ class Graph {
     Exec* e = exec_.data();
     Exec* const end = e + exec_.size();
     try {  // free on the normal path; names the block when one throws
+      if (single_rate_) {  // every block at every tick: no countdowns (most graphs)
+        for (; e != end; ++e) e->block->step(tk);
+        for (const std::size_t i : update_idx_) {
+          e = &exec_[i];
+          e->block->update(tk);
+        }
+        ++n_;
+        return;
+      }
       for (; e != end; ++e) {
         if (--e->countdown == 0) {
           e->countdown = e->period;
@@ -141,8 +150,10 @@ class Graph {
   const PortInfo* first_nonfinite(std::size_t* elem = nullptr) const;
   /// Block of a port returned by first_nonfinite().
   const BlockInstance* owner_of(const PortInfo* p) const;
-  /// Was block k of the schedule due in the last tick.
+  /// Was block k of the schedule due in the last tick (in a single-rate graph: always).
   bool due(std::size_t k) const { return exec_[k].due; }
+  /// Every block runs at every tick (period 1): tick() skips the rate-group countdowns.
+  bool single_rate() const { return single_rate_; }
   /// The graph's safe state: on_fault() on every actuator block, in schedule order.
   void enter_safe_state(const char* reason) noexcept;
 
@@ -208,6 +219,7 @@ class Graph {
   FaultState fault_;
   const Exec* current_ = nullptr;
   bool active_ = false;
+  bool single_rate_ = false;
 };
 
 }  // namespace pneuma
