@@ -197,7 +197,7 @@ void ControlServer::poll_swap(bool stopping) {
 }
 
 void ControlServer::warm(const Batch& b) noexcept {
-  for (const SwapPlan* p : b.plans) warm_swap(*p);
+  for (SwapPlan* p : b.plans) warm_swap(*p);
 }
 
 // In order; the first refusal (a safety trip, a handover that threw) ends the batch.

@@ -17,6 +17,7 @@ namespace pneuma {
 bool detail::configure_instance(BlockInstance& inst, const BlockType& bt, const YNode& params, Diagnostics& diags,
                                 std::uint64_t graph_seed, std::int64_t tick_ns, FaultState* fault) {
   inst.block = bt.make();
+  inst.object_size = bt.object_size;
   inst.block->attach_fault_state(fault);
   detail::ConfigImpl cfg(inst, params, diags, graph_seed, tick_ns, false);
   try {

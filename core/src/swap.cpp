@@ -265,6 +265,35 @@ std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const st
   return plan;
 }
 
+namespace {
+/// Exchanges what differs between the running instance and the incoming one: the
+/// instance, its type, library, ports, parameters. Name, place, rate and position in the
+/// schedule are equal by construction (prepare_swap copies them). Member by member:
+/// pointers and small-string buffers only, no allocation, and a third of the work of a
+/// std::swap of the whole record (three moves of every member).
+[[gnu::noinline]] void exchange(BlockInstance& a, BlockInstance& b) noexcept {
+  using std::swap;
+  swap(a.block, b.block);
+  swap(a.object_size, b.object_size);
+  swap(a.library, b.library);
+  a.type.swap(b.type);
+  swap(a.type_loc, b.type_loc);
+  a.inputs.swap(b.inputs);
+  a.outputs.swap(b.outputs);
+  a.params.swap(b.params);
+  a.relations.swap(b.relations);
+  swap(a.uses_update, b.uses_update);
+  swap(a.drives_actuators, b.drives_actuators);
+  YNode &p = a.param_values, &q = b.param_values;  // member by member: std::swap would move three times
+  swap(p.type, q.type);
+  p.scalar.swap(q.scalar);
+  swap(p.quoted, q.quoted);
+  p.seq.swap(q.seq);
+  p.map.swap(q.map);
+  swap(p.loc, q.loc);
+}
+}  // namespace
+
 bool Graph::commit_swap(SwapPlan& plan) noexcept {
   if (tripped_block() != nullptr) {
     plan.refused.store(true, std::memory_order_release);
@@ -281,7 +310,7 @@ bool Graph::commit_swap(SwapPlan& plan) noexcept {
     return false;
   }
   exec_[static_cast<std::size_t>(cur.order)].block = &to;
-  std::swap(cur, plan.incoming);  // moves only: no allocation
+  exchange(cur, plan.incoming);  // no allocation
   plan.committed_tick.store(n_, std::memory_order_release);
   return true;
 }
@@ -318,18 +347,51 @@ void Graph::retire(std::unique_ptr<SwapPlan> plan) {
   }
 }
 
-void warm_swap(const SwapPlan& plan) noexcept {
+namespace {
+/// One read per cache line of [p, p + n).
+double touch(const void* p, std::size_t n) noexcept {
+  const auto* c = static_cast<const unsigned char*>(p);
   double sink = 0;
+  for (std::size_t i = 0; i < n; i += 64) sink += c[i];
+  if (n > 0) sink += c[n - 1];
+  return sink;
+}
+/// Each cache line of [p, p + n) written with the value it holds: the line comes to this
+/// core's cache for writing (a line only read would still be shared with the core that
+/// prepared it, and the first write at the boundary would wait for that core to drop it).
+/// For memory no other thread touches while this runs.
+void own(void* p, std::size_t n) noexcept {
+  auto* c = static_cast<volatile unsigned char*>(p);
+  for (std::size_t i = 0; i < n; i += 64) c[i] = c[i];
+  if (n > 0) c[n - 1] = c[n - 1];
+}
+}  // namespace
+
+void warm_swap(SwapPlan& plan) noexcept {
+  // the record commit exchanges with the running one (not the atomics: the preparing
+  // thread may be reading them)
+  own(&plan.incoming, sizeof plan.incoming);
+  double sink = touch(&plan, sizeof plan);
   for (const auto& [dst, src] : plan.copies) {
     for (const double v : src) sink += v;
     for (const double v : dst) sink += v;
   }
-  const BlockInstance& in = plan.incoming;
-  if (in.block)
+  BlockInstance& in = plan.incoming;
+  if (in.block) {
+    // the whole new object (ports, model, state: what its first step reads), configured
+    // on another thread and so in another core's cache
+    own(in.block.get(), in.object_size);
     for (const auto& e : std::as_const(*in.block).state_entries())
       for (const double v : e.values) sink += v;
+  }
   for (const auto& p : in.inputs) sink += static_cast<double>(p.name.size()) + (p.bound != nullptr ? 1.0 : 0.0);
   for (const auto& p : in.outputs) sink += static_cast<double>(p.name.size() + p.slot);
+  sink += static_cast<double>(in.type.size() + in.params.size() + in.relations.size());
+  {  // the exchange's code, run on two empty records: in this core's caches at the boundary
+    BlockInstance x, y;
+    exchange(x, y);
+    exchange(x, y);
+  }
   // keeps the reads: the compiler may not drop a value that leaves through an asm operand
   asm volatile("" : : "x"(sink));
 }

@@ -209,3 +209,73 @@ TEST(Swap, WarmCommitAndTickAllocateNothingAndWarmingChangesNothing) {
   warmed->retire(std::move(pw));
   plain->retire(std::move(pp));
 }
+
+namespace {
+
+// commit_swap exchanges the running record and the plan's member by member (no std::swap
+// of the whole record): after it the graph's record is the new instance's in every field
+// that can differ, the plan holds the old one for retire, and what is the same block's
+// (name, place, schedule position, rate) is untouched.
+TEST(Swap, CommitExchangesEveryFieldOfTheRecordThatCanDiffer) {
+  auto g = pneuma::testing::load_yaml(R"(
+tick: 1ms
+blocks:
+  u: {type: basic.ramp, params: {slope: 100}}
+  g: {type: basic.gain, params: {k: 2}, inputs: {u: u.y}}
+)");
+  g->activate();
+  g->tick();
+  YNode params;
+  params.type = YNode::Type::map;
+  auto& lo = params.at_or_insert("lower", {});
+  lo.type = YNode::Type::scalar;
+  lo.scalar = "0.25";
+  Diagnostics d;
+  auto plan = g->prepare_swap("g", "basic.saturation", params, "", {}, d);
+  ASSERT_TRUE(plan) << d.str();
+  const BlockInstance& running = *g->find_block("g");
+  const Block* new_block = plan->incoming.block.get();
+  const Block* old_block = running.block.get();
+  const std::size_t new_size = plan->incoming.object_size, old_size = running.object_size;
+  const auto* new_lib = plan->incoming.library;
+  const std::string name = running.name;
+  const int order = running.order;
+  const auto line = running.loc.line;
+  const std::size_t new_outputs = plan->incoming.outputs.size(), old_outputs = running.outputs.size();
+  const std::size_t new_params = plan->incoming.params.size(), old_params = running.params.size();
+  const std::size_t new_relations = plan->incoming.relations.size();
+  const void* new_first_input = plan->incoming.inputs.at(0).port;
+  ASSERT_NE(new_block, old_block);
+  ASSERT_NE(new_outputs, old_outputs);  // saturation has 'active' besides 'y'
+  ASSERT_NE(new_params, old_params);
+  ASSERT_NE(new_size, 0u);
+  ASSERT_TRUE(g->commit_swap(*plan));
+  const BlockInstance& now = *g->find_block("g");
+  EXPECT_EQ(now.block.get(), new_block);
+  EXPECT_EQ(now.object_size, new_size);
+  EXPECT_EQ(now.type, "basic.saturation");
+  EXPECT_EQ(now.library, new_lib);
+  EXPECT_EQ(now.outputs.size(), new_outputs);
+  EXPECT_EQ(now.params.size(), new_params);
+  EXPECT_EQ(now.relations.size(), new_relations);
+  EXPECT_EQ(now.inputs.at(0).port, new_first_input);
+  ASSERT_NE(now.param_values.find("lower"), nullptr);
+  EXPECT_EQ(now.param_values.find("lower")->scalar, "0.25");
+  EXPECT_EQ(now.name, name);
+  EXPECT_EQ(now.order, order);
+  EXPECT_EQ(now.loc.line, line);
+  // the plan holds the old record
+  EXPECT_EQ(plan->incoming.block.get(), old_block);
+  EXPECT_EQ(plan->incoming.object_size, old_size);
+  EXPECT_EQ(plan->incoming.type, "basic.gain");
+  EXPECT_EQ(plan->incoming.outputs.size(), old_outputs);
+  EXPECT_EQ(plan->incoming.params.size(), old_params);
+  EXPECT_NE(plan->incoming.param_values.find("k"), nullptr);
+  g->tick();  // the new block runs: u = 0.1 is below its lower limit
+  std::string why;
+  EXPECT_DOUBLE_EQ((*g->signals("g.y", why))[0].read(), 0.25) << why;
+  EXPECT_EQ((*g->signals("g.active", why))[0].read(), 1.0) << why;
+  g->retire(std::move(plan));
+}
+
+}  // namespace

@@ -1,14 +1,20 @@
 // The tick in which a hot-swap happens against an ordinary tick of the same graph
-// (configs/control/servo_conventional.yaml), in one process: the swap tick pays the
+// (configs/control/servo_conventional.yaml with its impedance block swapped to the HA
+// controller, which the swap ticks run), in one process: the swap tick pays the
 // state handover and the pointer exchange; preparing and retiring are off the tick and
 // not timed. As in a live run, the plan is prepared on another thread (the control
 // server's) while the graph keeps ticking, then warmed by the stepping thread in the
 // slack after a tick (warm_swap, as ControlServer::after_tick does), then committed at
 // the boundary. BM_SwapTickUnwarmed leaves the warming out, to show what it is for.
+// Besides the ratio of means against BM_Tick, each swap benchmark reports ratio_med: the
+// median swap tick over the median of the ordinary tick run just before it, iteration by
+// iteration (plain_med_ns, swap_med_ns).
 //   build/bin/bench_swap
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
 #include <thread>
 
 #include "graph_fixture.hpp"
@@ -19,8 +25,18 @@ namespace {
 
 using clk = std::chrono::steady_clock;
 
+/// The plain tick of the graph the swap ticks run: the conventional block already
+/// replaced by the HA (whose tick costs more), so that the ratio is the swap's own cost.
 void BM_Tick(benchmark::State& state) {
   auto g = pneuma::testing::servo_in_contact();
+  pneuma::Diagnostics d;
+  auto plan = g->prepare_swap("imp", "impedance.hammerstein", pneuma::YNode{}, "", {}, d);
+  if (!plan || !g->commit_swap(*plan)) {
+    state.SkipWithError(d.str().c_str());
+    return;
+  }
+  g->retire(std::move(plan));
+  for (int i = 0; i < 100; ++i) g->tick();
   for (auto _ : state) {
     const auto t0 = clk::now();
     g->tick();
@@ -38,6 +54,9 @@ void swap_ticks(benchmark::State& state, bool warm) {
   auto& gs = ha.at_or_insert("gamma_scale", {});
   gs.type = pneuma::YNode::Type::scalar;
   bool flip = false;
+  std::vector<double> plain, swapped;  // per iteration, ns
+  plain.reserve(state.max_iterations);
+  swapped.reserve(state.max_iterations);
   for (auto _ : state) {
     gs.scalar = flip ? "2" : "1";
     std::unique_ptr<pneuma::SwapPlan> plan;
@@ -47,16 +66,33 @@ void swap_ticks(benchmark::State& state, bool warm) {
       state.SkipWithError(d.str().c_str());
       break;
     }
-    for (int i = 0; i < 3; ++i) g->tick();  // the graph ran on while the plan was prepared
-    if (warm) pneuma::warm_swap(*plan);     // the slack after the last of them
+    for (int i = 0; i < 2; ++i) g->tick();  // the graph ran on while the plan was prepared
+    const auto p0 = clk::now();
+    g->tick();  // the last ordinary tick before the boundary: the paired baseline
+    const auto p1 = clk::now();
+    if (warm) pneuma::warm_swap(*plan);     // the slack after it
     const auto t0 = clk::now();
     g->commit_swap(*plan);
     g->tick();
-    state.SetIterationTime(std::chrono::duration<double>(clk::now() - t0).count());
+    const auto t1 = clk::now();
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    plain.push_back(std::chrono::duration<double, std::nano>(p1 - p0).count());
+    swapped.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
     g->retire(std::move(plan));
     flip = !flip;
     for (int i = 0; i < 3; ++i) g->tick();  // let the caches see ordinary ticks in between
   }
+  // medians of the pair (the swap tick, the ordinary tick just before it), robust to the
+  // interrupts and migrations that a mean over 20 000 iterations on a shared machine picks up
+  if (plain.empty()) return;
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double pm = median(plain), sm = median(swapped);
+  state.counters["plain_med_ns"] = pm;
+  state.counters["swap_med_ns"] = sm;
+  state.counters["ratio_med"] = sm / pm;
 }
 
 void BM_SwapTick(benchmark::State& state) { swap_ticks(state, true); }

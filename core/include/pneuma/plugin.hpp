@@ -66,13 +66,14 @@ struct BlockType {
   std::string name;  ///< without the library prefix: "gain"
   std::string doc;
   std::function<std::unique_ptr<Block>()> make;
+  std::size_t object_size = 0;  ///< sizeof the block class (a hot-swap warms that many bytes)
 };
 
 class Registry {
  public:
   template <class B>
   void add(std::string name, std::string doc) {
-    types_.push_back({std::move(name), std::move(doc), [] { return std::unique_ptr<Block>(new B()); }});
+    types_.push_back({std::move(name), std::move(doc), [] { return std::unique_ptr<Block>(new B()); }, sizeof(B)});
   }
   std::vector<BlockType>& types() { return types_; }
 

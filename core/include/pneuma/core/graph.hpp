@@ -38,11 +38,15 @@ struct PortInfo {
   const void* bound = nullptr;                       ///< the arena slot the input reads
 };
 
+/// One block of the graph and what the graph knows of it. A member that can differ
+/// between two instances of the same block (another type, other parameters) must also be
+/// exchanged by commit_swap (swap.cpp, exchange()).
 struct BlockInstance {
   std::string name, type;  ///< type is "library.type"
   Location loc, type_loc;
   PluginLibrary* library = nullptr;
   std::unique_ptr<Block> block;
+  std::size_t object_size = 0;  ///< sizeof the block's class (BlockType::object_size)
   std::int64_t period_ticks = 1, offset_ticks = 0;
   std::vector<PortInfo> inputs, outputs;
   std::vector<ParamInfo> params;

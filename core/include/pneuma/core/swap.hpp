@@ -6,9 +6,9 @@
 //     naming the mismatch, when its ports or its feedthrough do not fit the graph;
 //   commit (at a tick boundary, allocation-free): copy the state entries with the same
 //     names and sizes, call the new block's handover(old), exchange the pointer;
-//   warm (the stepping thread, in the slack after a tick, before the boundary): read the
-//     new instance's state and the copies, so that a plan prepared on another core is in
-//     this core's cache when the boundary tick runs it (warm_swap below);
+//   warm (the stepping thread, in the slack after a tick, before the boundary): bring the
+//     new instance and its record into this core's cache for writing, so that a plan
+//     prepared on another core costs the boundary no cache transfers (warm_swap below);
 //   retire (off the real-time thread): destroy the old instance, unload libraries that
 //     nothing uses any more.
 #pragma once
@@ -37,9 +37,11 @@ struct SwapPlan {
   Location loc;
 };
 
-/// Reads (never writes) what commit_swap and the first tick of the new instance touch: its
-/// state entries, the old ones they are copied from, its port records. No allocation, no
-/// lock; for the stepping thread between the end of a tick and the next boundary.
-void warm_swap(const SwapPlan& plan) noexcept;
+/// Brings what commit_swap and the first tick of the new instance touch into this core's
+/// cache, for writing: the new object (BlockType::object_size bytes), the instance record,
+/// the state entries and the old ones they are copied from, the port records. Every byte
+/// keeps its value; the plan's atomics are only read. No allocation, no lock; for the
+/// stepping thread between the end of a tick and the next boundary.
+void warm_swap(SwapPlan& plan) noexcept;
 
 }  // namespace pneuma
