@@ -217,12 +217,8 @@ namespace {
 // that can differ, the plan holds the old one for retire, and what is the same block's
 // (name, place, schedule position, rate) is untouched.
 TEST(Swap, CommitExchangesEveryFieldOfTheRecordThatCanDiffer) {
-  auto g = pneuma::testing::load_yaml(R"(
-tick: 1ms
-blocks:
-  u: {type: basic.ramp, params: {slope: 100}}
-  g: {type: basic.gain, params: {k: 2}, inputs: {u: u.y}}
-)");
+  auto g = pneuma::testing::load_yaml(
+      "tick: 1ms\nblocks:\n  u: {type: basic.ramp, params: {slope: 100}}\n  g: {type: basic.gain, params: {k: 2}, inputs: {u: u.y}}\n");
   g->activate();
   g->tick();
   YNode params;
