@@ -25,6 +25,19 @@ namespace {
 
 using clk = std::chrono::steady_clock;
 
+/// {gamma_scale: …}: the HA parameter the swaps change (its scalar set before each prepare).
+pneuma::YNode gamma_scale_params() {
+  pneuma::YNode ha;
+  ha.type = pneuma::YNode::Type::map;
+  ha.at_or_insert("gamma_scale", {}).type = pneuma::YNode::Type::scalar;
+  return ha;
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 /// The plain tick of the graph the swap ticks run: the conventional block already
 /// replaced by the HA (whose tick costs more), so that the ratio is the swap's own cost.
 void BM_Tick(benchmark::State& state) {
@@ -49,10 +62,8 @@ void swap_ticks(benchmark::State& state, bool warm) {
   pneuma::Diagnostics d;
   // the first swap is conventional → HA; then HA → HA with another rate scale (a live
   // parameter change); HA → conventional is refused (HA has an extra output, alpha)
-  pneuma::YNode ha;
-  ha.type = pneuma::YNode::Type::map;
-  auto& gs = ha.at_or_insert("gamma_scale", {});
-  gs.type = pneuma::YNode::Type::scalar;
+  pneuma::YNode ha = gamma_scale_params();
+  auto& gs = *ha.find("gamma_scale");
   bool flip = false;
   std::vector<double> plain, swapped;  // per iteration, ns
   plain.reserve(state.max_iterations);
@@ -85,14 +96,62 @@ void swap_ticks(benchmark::State& state, bool warm) {
   // medians of the pair (the swap tick, the ordinary tick just before it), robust to the
   // interrupts and migrations that a mean over 20 000 iterations on a shared machine picks up
   if (plain.empty()) return;
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
   const double pm = median(plain), sm = median(swapped);
   state.counters["plain_med_ns"] = pm;
   state.counters["swap_med_ns"] = sm;
   state.counters["ratio_med"] = sm / pm;
+}
+
+/// Where the commit's time goes: three plans prepared together on another thread and
+/// warmed, then committed back to back at one boundary. The first commit finds the commit
+/// path's code cold (prepare and retire ran in between), the second and third find it warm
+/// with their data as warm as the first's: commit_first_med_ns against
+/// commit_second_med_ns is what cold code costs (no tick is timed here).
+void BM_CommitColdAndWarmCode(benchmark::State& state) {
+  auto g = pneuma::testing::servo_in_contact();
+  pneuma::Diagnostics d;
+  pneuma::YNode ha = gamma_scale_params();
+  auto& gs = *ha.find("gamma_scale");
+  std::vector<double> first, second;
+  first.reserve(state.max_iterations);
+  second.reserve(state.max_iterations);
+  for (auto _ : state) {
+    std::unique_ptr<pneuma::SwapPlan> a, b, c;
+    std::thread server([&] {
+      gs.scalar = "1";
+      a = g->prepare_swap("imp", "impedance.hammerstein", ha, "", {}, d);
+      gs.scalar = "2";
+      b = g->prepare_swap("imp", "impedance.hammerstein", ha, "", {}, d);
+      gs.scalar = "3";
+      c = g->prepare_swap("imp", "impedance.hammerstein", ha, "", {}, d);
+    });
+    server.join();
+    if (!a || !b || !c) {
+      state.SkipWithError(d.str().c_str());
+      break;
+    }
+    for (int i = 0; i < 3; ++i) g->tick();
+    pneuma::warm_swap(*a);
+    pneuma::warm_swap(*b);
+    pneuma::warm_swap(*c);
+    const auto t0 = clk::now();
+    g->commit_swap(*a);
+    const auto t1 = clk::now();
+    g->commit_swap(*b);
+    const auto t2 = clk::now();
+    g->commit_swap(*c);
+    state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
+    first.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+    second.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count());
+    g->tick();
+    g->retire(std::move(a));
+    g->retire(std::move(b));
+    g->retire(std::move(c));
+    for (int i = 0; i < 3; ++i) g->tick();
+  }
+  if (first.empty()) return;
+  state.counters["commit_first_med_ns"] = median(first);
+  state.counters["commit_second_med_ns"] = median(second);
 }
 
 void BM_SwapTick(benchmark::State& state) { swap_ticks(state, true); }
@@ -101,6 +160,7 @@ void BM_SwapTickUnwarmed(benchmark::State& state) { swap_ticks(state, false); }
 BENCHMARK(BM_Tick)->UseManualTime()->Iterations(20000);
 BENCHMARK(BM_SwapTick)->UseManualTime()->Iterations(20000);
 BENCHMARK(BM_SwapTickUnwarmed)->UseManualTime()->Iterations(20000);
+BENCHMARK(BM_CommitColdAndWarmCode)->UseManualTime()->Iterations(3000);
 
 }  // namespace
 
