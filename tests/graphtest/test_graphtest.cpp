@@ -4,6 +4,7 @@
 // step response of a first-order low-pass, y = 1 − exp(−(t − 0.5 s)/τ); signal_stats (the
 // measures shared with pneuma reproduce) on hand-made samples.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -30,15 +31,25 @@ std::vector<CaseResult> run_file(const std::string& path, bool update = false) {
   return out;
 }
 
+// The scratch test file of the running test: one per test, since ctest runs the tests
+// of this file side by side (a shared name let two of them overwrite each other's file).
+std::string bad_file() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return (fs::temp_directory_path() /
+          ("pneuma_graphtest_bad_" + std::string(info ? info->name() : "none") + "_" + std::to_string(::getpid()) + ".yaml"))
+      .string();
+}
+
 // The errors of a test file on step.yaml (`graph` false: the text names its own graph).
 std::string errors_of(const std::string& text, bool graph = true) {
-  const fs::path f = fs::temp_directory_path() / "pneuma_graphtest_bad.yaml";
+  const fs::path f = bad_file();
   std::ofstream(f) << (graph ? "graph: " + kDir + "step.yaml\n" : std::string()) << text;
   pneuma::Diagnostics d;
   auto cases = read_test_file(f.string(), d);
-  if (!d.empty()) return d.str();
-  std::string all;
-  for (const auto& c : cases) all += run_case(c, false).error;
+  std::string all = d.str();
+  if (d.empty())
+    for (const auto& c : cases) all += run_case(c, false).error;
+  fs::remove(f);
   return all;
 }
 
@@ -87,7 +98,7 @@ TEST(GraphTest, NoFaultFailsOnAFaultingGraph) {
 }
 
 TEST(GraphTest, BadFilesGetLocatedErrors) {
-  const std::string f = (fs::temp_directory_path() / "pneuma_graphtest_bad.yaml").string();
+  const std::string f = bad_file();
   EXPECT_NE(errors_of("expect:\n  - {max: f.nosuch, below: 1}\n").find(f + ":3:11: error: unknown signal 'f.nosuch'"),
             std::string::npos);
   EXPECT_NE(
@@ -131,7 +142,7 @@ TEST(GraphTest, ATestFileThatIsAGraphIncludesAndOverrides) {
   EXPECT_EQ(r[0].outcomes[1].measured, num(2.0 * std::exp(-1.4 / 0.3)));  // 2 − h at 1.9 s
   // h = 2 f at the last sample, 1.999 s: 2 (1 - e^(-1.499/0.3)), the added block on the overridden filter
   EXPECT_EQ(r[0].outcomes[2].measured, num(2.0 * (1.0 - std::exp(-1.499 / 0.3))));
-  const std::string f = (fs::temp_directory_path() / "pneuma_graphtest_bad.yaml").string();
+  const std::string f = bad_file();
   const std::string inc = "include: [" + kDir + "step.yaml]\n";
   // an unknown key is still one (core's loader checks the graph's keys and the test's)
   EXPECT_NE(errors_of(inc + "expectt:\n  - {no_fault: true}\nexpect:\n  - {no_fault: true}\n", false)
