@@ -6,8 +6,6 @@
 // (impedance/exit_blend.hpp).
 #pragma once
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
