@@ -2,6 +2,7 @@
 // figure has its three controllers on both plants, every graph loads.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -119,4 +120,21 @@ TEST(ReproCases, AMissingOrMisshapenRoleIsALocatedError) {
   EXPECT_NE(wired.find(":3:20: error: role 'force_ref': 'imp.force' must be a scalar input set to a constant"),
             std::string::npos)
       << wired;
+}
+
+// A figure with a panel whose case is not run (here the wrist-with-MFAC figure, which has
+// no paper-mode HA) still renders: gnuplot refused the empty panel's autoscaled plot, the
+// figure's script failed and `pneuma reproduce` exited 1, which stopped the README's run
+// command before the demo.
+TEST(ReproCases, AFigureWithANotRunPanelRendersAndTheRunSucceeds) {
+  const std::string out = (std::filesystem::temp_directory_path() / "pneuma_repro_not_run").string();
+  std::filesystem::remove_all(out);
+  const auto r = pneuma::testing::pneuma_cmd_limited("reproduce --only 'fig04_wristmfac_*' --out " + out, 120);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.find("failed"), std::string::npos) << r.out;
+  EXPECT_GT(std::filesystem::file_size(out + "/fig04_wristmfac.png"), 1000u);
+  std::ifstream gp(out + "/plots/fig04_wristmfac_body.gp");
+  const std::string body((std::istreambuf_iterator<char>(gp)), {});
+  EXPECT_NE(body.find("not run"), std::string::npos) << "the figure no longer has a not-run panel: pick another";
+  std::filesystem::remove_all(out);
 }

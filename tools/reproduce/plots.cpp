@@ -33,6 +33,13 @@ const CaseRun* find(const FigureSpec& f, const std::string& ctrl, const std::str
 
 const char* kColor[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
 
+// A panel with nothing to plot (its case was not run): fixed ranges, since gnuplot
+// refuses an autoscaled plot whose every point is undefined (and the figure's script fails).
+void not_run_panel(std::ostream& o) {
+  o << "set xrange [0:1]\nset yrange [0:1]\nset label 1 'not run' at graph 0.45, graph 0.5\nplot 1/0 notitle\n"
+       "unset label 1\n";
+}
+
 // A force panel: the runs' F against t, F_r dashed.
 void force_panel(std::ostream& o, const std::string& title, const std::vector<std::pair<const CaseRun*, std::string>>& runs,
                  double fr, const std::string& xrange = "") {
@@ -46,7 +53,7 @@ void force_panel(std::ostream& o, const std::string& title, const std::vector<st
             kColor[k++ % 4] + "' title \"" + label + (r->faulted ? " (fault)" : "") + "\"";
   }
   if (plot.empty()) {
-    o << "set label 1 'not run' at graph 0.45, graph 0.5\nplot 1/0 notitle\nunset label 1\n";
+    not_run_panel(o);
     return;
   }
   o << "plot " << plot << ", " << num(fr) << " with lines dt 2 lw 1.5 lc rgb 'black' title 'F_r'\n";
@@ -56,7 +63,7 @@ void alpha_panel(std::ostream& o, const std::string& title, const CaseRun* r) {
   o << "set title \"" << title << "\"\nset xlabel \"t (s)\"\nset ylabel \"α\"\nset key top right\n"
     << "set xrange [*:*]\nset yrange [*:*]\n";
   if (!r || r->alpha[0].empty()) {
-    o << "set label 1 'not run' at graph 0.45, graph 0.5\nplot 1/0 notitle\nunset label 1\n";
+    not_run_panel(o);
     return;
   }
   const char* names[] = {"α4", "α3", "α2", "α1"};
