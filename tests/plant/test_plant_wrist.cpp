@@ -186,3 +186,57 @@ TEST(PlantWrist, AirUsedIsTheMassThatRaisedTheBlockedChambersPressure) {
   for (int tick = 0; tick < 100; ++tick) w.advance(vent, 10);
   EXPECT_EQ(w.outputs().air_kg, filled);
 }
+
+TEST(PlantGeometry, SinCosMemoIsTheLibrarysSinAndCosBitForBit) {
+  // The memo keys on the angle's bits: +0 and −0 (whose sines differ in sign) are two keys,
+  // a NaN is never a hit, and a repeated angle gives the value it gave.
+  pneuma::model::SinCosMemo memo;
+  const double nan = std::nan("");
+  for (double th : {0.3, 0.3, 0.0, -0.0, 0.0, -1e-300, 2.5, 2.5, nan, 0.7, nan, -0.0}) {
+    const SinCos v = memo(th);
+    EXPECT_EQ(std::signbit(v.s), std::signbit(std::sin(th))) << th;
+    if (std::isnan(th)) {
+      EXPECT_TRUE(std::isnan(v.s) && std::isnan(v.c));
+    } else {
+      EXPECT_EQ(v.s, std::sin(th)) << th;
+      EXPECT_EQ(v.c, std::cos(th)) << th;
+    }
+  }
+}
+
+TEST(PlantWrist, OutputsAndTicksFollowAStateSetBetweenTicks) {
+  // outputs() and the next tick reuse the sin and cos of the state's angles; a state set from
+  // outside (a reset, a test, a block's initial condition) must not see stale ones.
+  EnvironmentParams env;
+  ASSERT_TRUE(environment_preset("paper_fixed", env));
+  const WristModel::Valves shut{};  // no valve edge: the timing is that of a fresh model
+  WristModel w;
+  w.configure(WristParams{}, env, 5e-4, 1);
+  for (int tick = 0; tick < 50; ++tick) w.advance(shut, 2);
+  const WristOutputs before = w.outputs();
+  w.state()[0] = -0.21;
+  w.state()[1] = 0.17;  // past the environment at 0.149 rad: in contact
+  // the next ticks start from the set angles: as a model configured with that state
+  WristModel fresh;
+  fresh.configure(WristParams{}, env, 5e-4, 1);
+  fresh.state() = w.state();
+  for (int tick = 0; tick < 30; ++tick) {
+    w.advance(shut, 2);
+    fresh.advance(shut, 2);
+  }
+  for (int k = 0; k < WristModel::kN; ++k) EXPECT_EQ(w.state()[k], fresh.state()[k]) << k;
+  // and what outputs() publishes is the set state's
+  w.state()[0] = -0.21;
+  w.state()[1] = 0.17;
+  const WristOutputs o = w.outputs();
+  const WristParams p;
+  for (int i = 0; i < 4; ++i) {
+    const int a = i / 2;
+    const double th = w.state()[a], r = a == 0 ? p.geometry.r_x_m : p.geometry.r_y_m;
+    EXPECT_EQ(o.length_m[i], muscle_length(std::sin(th), std::cos(th), r, p.geometry.l0_m[i], i % 2 == 0 ? 1.0 : -1.0).length_m);
+    EXPECT_NE(o.length_m[i], before.length_m[i]);
+  }
+  const EndEffector ee = end_effector(std::sin(-0.21), std::cos(-0.21), std::sin(0.17), std::cos(0.17), p.joint.lever_m);
+  EXPECT_EQ(o.contact.x_ee, ee.p);
+  EXPECT_TRUE(o.contact.in_contact);
+}

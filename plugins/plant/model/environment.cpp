@@ -17,6 +17,7 @@ void Environment::configure(const EnvironmentParams& p, double lever_m, double s
   (void)substep_s;
   wander_a_ = p_.wander_tau_s > 0.0 ? std::exp(-kWanderDt / p_.wander_tau_s) : 0.0;
   wander_b_ = p_.wander_std_m * std::sqrt(std::max(0.0, 1.0 - wander_a_ * wander_a_));
+  fixed_radius_ = std::hypot(p_.axis == 1 ? p_.position_m.x() : p_.position_m.y(), p_.position_m.z());
   reset();
 }
 
@@ -131,9 +132,14 @@ ContactResult Environment::eval(const EndEffector& ee, const Vec2& omega, double
 }
 
 ContactReport Environment::report(const Vec2& theta, const Vec2& omega, double u, double v, double t_s) {
+  const SinCos trig[2] = {{std::sin(theta[0]), std::cos(theta[0])}, {std::sin(theta[1]), std::cos(theta[1])}};
+  return report(theta, trig, omega, u, v, t_s);
+}
+
+ContactReport Environment::report(const Vec2& theta, const SinCos trig[2], const Vec2& omega, double u, double v,
+                                  double t_s) {
   ContactReport r;
-  const EndEffector ee = end_effector(std::sin(theta[0]), std::cos(theta[0]), std::sin(theta[1]),
-                                      std::cos(theta[1]), lever_m_);
+  const EndEffector ee = end_effector(trig[0].s, trig[0].c, trig[1].s, trig[1].c, lever_m_);
   r.x_ee = ee.p;
   if (!p_.enabled) return r;
   set_time(t_s);
@@ -154,8 +160,10 @@ Vec3 Environment::surface_point(double u) const {
   if (!p_.enabled) return Vec3::Zero();
   if (p_.geometry == ContactGeometry::plane) return pe_ - u * p_.normal;
   const double th = theta_e_ + p_.side * u / lever_m_;
-  const double r = p_.path == EnvPath::sine ? p_.path_radius_m : std::hypot(p_.axis == 1 ? pe_.x() : pe_.y(), pe_.z());
-  return p_.axis == 1 ? Vec3(r * std::sin(th), pe_.y(), r * std::cos(th)) : Vec3(pe_.x(), -r * std::sin(th), r * std::cos(th));
+  // on the arc the rest point moves only along its circle (sine path) or not at all
+  const double r = p_.path == EnvPath::sine ? p_.path_radius_m : fixed_radius_;
+  const SinCos t = surface_trig_(th);
+  return p_.axis == 1 ? Vec3(r * t.s, pe_.y(), r * t.c) : Vec3(pe_.x(), -r * t.s, r * t.c);
 }
 
 }  // namespace pneuma::plant

@@ -93,6 +93,8 @@ class Environment {
   Vec3 surface_point(double u) const;
   /// The contact at angles θ, rates ω, surface state (u, u̇) and time t (calls set_time).
   ContactReport report(const Vec2& theta, const Vec2& omega, double u, double v, double t_s);
+  /// The same with the sin and cos of θ given (a caller that has them already).
+  ContactReport report(const Vec2& theta, const SinCos trig[2], const Vec2& omega, double u, double v, double t_s);
   const EnvironmentParams& params() const { return p_; }
 
  private:
@@ -105,6 +107,8 @@ class Environment {
   double theta_e_ = 0, theta_e_dot_ = 0;
   double fixed_theta_e_ = 0;
   bool fixed_ready_ = false;
+  double fixed_radius_ = 0;  ///< arc, fixed path: distance of the rest point from the joint
+  mutable model::SinCosMemo surface_trig_;  ///< of the surface point's angle (report, every tick)
   static constexpr double kWanderDt = 0.05;
   double wander_ = 0, wander_dot_ = 0, wander_a_ = 0, wander_b_ = 0;
   std::array<double, 4> w_{};  ///< OU samples k − 1 … k + 2 around the current segment k

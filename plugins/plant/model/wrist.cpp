@@ -44,7 +44,8 @@ void WristModel::reset() {
 std::array<double, 4> WristModel::lengths(const State& x) const {
   std::array<double, 4> l{};
   const double r[2] = {p_.geometry.r_x_m, p_.geometry.r_y_m};
-  const double sn[2] = {std::sin(x[0]), std::sin(x[1])}, cs[2] = {std::cos(x[0]), std::cos(x[1])};
+  const SinCos t[2] = {trig_[0](x[0]), trig_[1](x[1])};
+  const double sn[2] = {t[0].s, t[1].s}, cs[2] = {t[0].c, t[1].c};
   for (int i = 0; i < 4; ++i) {
     const int a = i / 2;
     l[i] = muscle_length(sn[a], cs[a], r[a], p_.geometry.l0_m[i], i % 2 == 0 ? 1.0 : -1.0).length_m;
@@ -69,6 +70,7 @@ WristModel::State WristModel::derivative(const State& x, const Valves& open, con
 
   Vec2 tau(0.0, 0.0);
   double air = 0.0;
+#pragma GCC unroll 4
   for (int i = 0; i < 4; ++i) {
     const int a = i / 2;
     const Muscle& m = muscles_[i];
@@ -117,9 +119,10 @@ WristModel::Valves WristModel::valve_states() {
 
 void WristModel::advance(const Valves& command, int substeps) {
   for (int k = 0; k < 8; ++k) timing_[k].command(command[k], n_);
-  // sin and cos once per tick; the substeps' angles stay close to the tick's (sincos_near)
+  // sin and cos once per tick (those outputs() took at the end of the last one); the
+  // substeps' angles stay close to the tick's (sincos_near)
   const Vec2 tick_th = x_.segment<2>(0);
-  const SinCos tick_base[2] = {{std::sin(tick_th[0]), std::cos(tick_th[0])}, {std::sin(tick_th[1]), std::cos(tick_th[1])}};
+  const SinCos tick_base[2] = {trig_[0](tick_th[0]), trig_[1](tick_th[1])};
   for (int s = 0; s < substeps; ++s) {
     const Valves open = valve_states();
     env_.set_time((static_cast<double>(n_) + 0.5) * h_);
@@ -141,7 +144,8 @@ WristOutputs WristModel::outputs() {
   o.length_m = lengths(x_);
   for (int i = 0; i < 4; ++i) o.pressure_pa[i] = x_[4 + i];
   o.air_kg = x_[10];
-  o.contact = env_.report(o.theta, o.omega, x_[8], x_[9], static_cast<double>(n_) * h_);
+  const SinCos t[2] = {trig_[0](x_[0]), trig_[1](x_[1])};
+  o.contact = env_.report(o.theta, t, o.omega, x_[8], x_[9], static_cast<double>(n_) * h_);
   return o;
 }
 

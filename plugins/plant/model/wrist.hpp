@@ -109,6 +109,7 @@ class WristModel {
   double grav_scale_ = 0.0;
   double inv_inertia_ = 0.0, inv_slip_speed_ = 0.0;
   std::array<double, 2> inv_slip_length_{};
+  mutable std::array<model::SinCosMemo, 2> trig_;  ///< of the state's angles (see SinCosMemo)
 };
 
 }  // namespace pneuma::plant
