@@ -5,7 +5,8 @@
 // not timed. As in a live run, the plan is prepared on another thread (the control
 // server's) while the graph keeps ticking, then warmed by the stepping thread in the
 // slack after a tick (warm_swap, as ControlServer::after_tick does), then committed at
-// the boundary. BM_SwapTickUnwarmed leaves the warming out, to show what it is for.
+// the boundary. BM_SwapTickUnwarmed leaves the warming out, to show what it is for;
+// BM_SwapTickSplit times the commit and the new instance's first tick apart.
 // Besides the ratio of means against BM_Tick, each swap benchmark reports ratio_med: the
 // median swap tick over the median of the ordinary tick run just before it, iteration by
 // iteration (plain_med_ns, swap_med_ns).
@@ -57,7 +58,7 @@ void BM_Tick(benchmark::State& state) {
   }
 }
 
-void swap_ticks(benchmark::State& state, bool warm) {
+void swap_ticks(benchmark::State& state, bool warm, bool split = false) {
   auto g = pneuma::testing::servo_in_contact();
   pneuma::Diagnostics d;
   // the first swap is conventional → HA; then HA → HA with another rate scale (a live
@@ -65,9 +66,11 @@ void swap_ticks(benchmark::State& state, bool warm) {
   pneuma::YNode ha = gamma_scale_params();
   auto& gs = *ha.find("gamma_scale");
   bool flip = false;
-  std::vector<double> plain, swapped;  // per iteration, ns
+  std::vector<double> plain, swapped, commit, after;  // per iteration, ns
   plain.reserve(state.max_iterations);
   swapped.reserve(state.max_iterations);
+  commit.reserve(split ? state.max_iterations : 0);
+  after.reserve(split ? state.max_iterations : 0);
   for (auto _ : state) {
     gs.scalar = flip ? "2" : "1";
     std::unique_ptr<pneuma::SwapPlan> plan;
@@ -84,7 +87,14 @@ void swap_ticks(benchmark::State& state, bool warm) {
     if (warm) pneuma::warm_swap(*plan);     // the slack after it
     const auto t0 = clk::now();
     g->commit_swap(*plan);
-    g->tick();
+    if (split) {
+      const auto tc = clk::now();
+      commit.push_back(std::chrono::duration<double, std::nano>(tc - t0).count());
+      g->tick();
+      after.push_back(std::chrono::duration<double, std::nano>(clk::now() - tc).count());
+    } else {
+      g->tick();
+    }
     const auto t1 = clk::now();
     state.SetIterationTime(std::chrono::duration<double>(t1 - t0).count());
     plain.push_back(std::chrono::duration<double, std::nano>(p1 - p0).count());
@@ -100,6 +110,10 @@ void swap_ticks(benchmark::State& state, bool warm) {
   state.counters["plain_med_ns"] = pm;
   state.counters["swap_med_ns"] = sm;
   state.counters["ratio_med"] = sm / pm;
+  if (split) {
+    state.counters["commit_med_ns"] = median(commit);
+    state.counters["after_med_ns"] = median(after);
+  }
 }
 
 /// Where the commit's time goes: three plans prepared together on another thread and
@@ -156,10 +170,15 @@ void BM_CommitColdAndWarmCode(benchmark::State& state) {
 
 void BM_SwapTick(benchmark::State& state) { swap_ticks(state, true); }
 void BM_SwapTickUnwarmed(benchmark::State& state) { swap_ticks(state, false); }
+/// BM_SwapTick with the boundary split in two: the commit (commit_med_ns) and the tick after
+/// it, the new instance's first (after_med_ns, against plain_med_ns). Its swap_med_ns has one
+/// clock read more than BM_SwapTick's.
+void BM_SwapTickSplit(benchmark::State& state) { swap_ticks(state, true, true); }
 
 BENCHMARK(BM_Tick)->UseManualTime()->Iterations(20000);
 BENCHMARK(BM_SwapTick)->UseManualTime()->Iterations(20000);
 BENCHMARK(BM_SwapTickUnwarmed)->UseManualTime()->Iterations(20000);
+BENCHMARK(BM_SwapTickSplit)->UseManualTime()->Iterations(20000);
 BENCHMARK(BM_CommitColdAndWarmCode)->UseManualTime()->Iterations(3000);
 
 }  // namespace
