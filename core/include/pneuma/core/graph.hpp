@@ -96,22 +96,17 @@ class Graph {
     Exec* e = exec_.data();
     Exec* const end = e + exec_.size();
     try {  // free on the normal path; names the block when one throws
-      if (single_rate_) {  // every block at every tick: no countdowns (most graphs)
+      if (single_rate_) {  // every block at every tick, always due: no countdowns (most graphs)
         for (; e != end; ++e) e->block->step(tk);
-        for (const std::size_t i : update_idx_) {
-          e = &exec_[i];
-          e->block->update(tk);
-        }
-        ++n_;
-        return;
-      }
-      for (; e != end; ++e) {
-        if (--e->countdown == 0) {
-          e->countdown = e->period;
-          e->due = true;
-          e->block->step(tk);
-        } else {
-          e->due = false;
+      } else {
+        for (; e != end; ++e) {
+          if (--e->countdown == 0) {
+            e->countdown = e->period;
+            e->due = true;
+            e->block->step(tk);
+          } else {
+            e->due = false;
+          }
         }
       }
       for (const std::size_t i : update_idx_) {
