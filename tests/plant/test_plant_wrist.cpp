@@ -189,7 +189,7 @@ TEST(PlantWrist, AirUsedIsTheMassThatRaisedTheBlockedChambersPressure) {
 
 TEST(PlantGeometry, SinCosMemoIsTheLibrarysSinAndCosBitForBit) {
   // The memo keys on the angle's bits: +0 and −0 (whose sines differ in sign) are two keys,
-  // a NaN is never a hit, and a repeated angle gives the value it gave.
+  // a NaN gives NaN, and a repeated angle gives the value it gave.
   pneuma::model::SinCosMemo memo;
   const double nan = std::nan("");
   for (double th : {0.3, 0.3, 0.0, -0.0, 0.0, -1e-300, 2.5, 2.5, nan, 0.7, nan, -0.0}) {

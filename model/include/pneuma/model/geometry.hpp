@@ -45,23 +45,22 @@ inline SinCos sincos_near(double th, double th0, SinCos base) {
 /// sin and cos of the last angle asked for, kept. A plant asks for those of its state's
 /// angles several times a tick (the muscle lengths it publishes, the contact report, the next
 /// tick's base for sincos_near); the angle is compared bit for bit, so the values are exactly
-/// the library's for every angle (−0 and +0 apart, NaN never matched).
+/// the library's for every angle (−0 and +0 apart; a NaN gives NaN). It starts at +0, whose
+/// sin and cos are exactly 0 and 1.
 class SinCosMemo {
  public:
   SinCos operator()(double th) {
     const std::uint64_t key = std::bit_cast<std::uint64_t>(th);
-    if (!valid_ || key != key_ || th != th) {
+    if (key != key_) {
       key_ = key;
       v_ = {std::sin(th), std::cos(th)};
-      valid_ = true;
     }
     return v_;
   }
 
  private:
-  std::uint64_t key_ = 0;
+  std::uint64_t key_ = 0;  ///< the bits of +0.0
   SinCos v_{0.0, 1.0};
-  bool valid_ = false;
 };
 
 /// Length [m] and dL/dθ [m/rad] of one muscle of eq. 22; sign = +1 for muscles 1, 3, −1 for 2, 4.
