@@ -1,4 +1,5 @@
 #include <sys/random.h>
+#include <sys/socket.h>
 
 #include <cerrno>
 #include <cstring>
@@ -47,14 +48,25 @@ std::string query_value(std::string_view target, std::string_view key) {
 // One HTTP connection: GETs of the page's files, or the upgrade to the WebSocket.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(Server::Impl& srv, tcp::socket&& s) : srv_(srv), stream_(std::move(s)) {}
+  HttpSession(Server::Impl& srv, tcp::socket&& s)
+      : srv_(srv), stream_(std::move(s)), slot_(std::make_unique<ConnectionSlot>(srv.open)) {}
   void read() {
     parser_.emplace();
-    parser_->header_limit(8 * 1024);
-    parser_->body_limit(16 * 1024);
+    parser_->header_limit(Server::kMaxHeader);
+    parser_->body_limit(Server::kMaxBody);
     stream_.expires_after(std::chrono::seconds(10));
     http::async_read(stream_, buf_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
-      if (!ec) self->handle(self->parser_->release());
+      if (!ec) return self->handle(self->parser_->release());
+      // a request that cannot be served gets a status line saying why, then the connection closes
+      if (ec == http::error::header_limit)
+        return self->refuse(http::status::request_header_fields_too_large,
+                            "431: the request's header is over " + std::to_string(Server::kMaxHeader) + " bytes\n");
+      if (ec == http::error::body_limit)
+        return self->refuse(http::status::payload_too_large,
+                            "413: the request's body is over " + std::to_string(Server::kMaxBody) + " bytes\n");
+      if (ec.category() == http::make_error_code(http::error::bad_target).category() &&
+          ec != http::error::end_of_stream && ec != http::error::partial_message)
+        return self->refuse(http::status::bad_request, "400: not an HTTP/1.1 request (" + ec.message() + ")\n");
     });
   }
 
@@ -73,7 +85,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       if (path != "/ws") return respond(req, http::status::not_found, "no WebSocket here\n", "text/plain");
       if (srv_.clients.load() >= static_cast<std::uint64_t>(Server::kMaxClients))
         return respond(req, http::status::service_unavailable, "too many clients\n", "text/plain");
-      std::make_shared<WsSession>(srv_, stream_.release_socket())->run(std::move(req));
+      std::make_shared<WsSession>(srv_, stream_.release_socket(), std::move(slot_))->run(std::move(req));
       return;
     }
     if (req.method() != http::verb::get && req.method() != http::verb::head)
@@ -85,6 +97,13 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       for (std::size_t at; (at = body.find("%TOKEN%")) != std::string::npos;) body.replace(at, 7, srv_.token);
     }
     respond(req, http::status::ok, std::move(body), f->second.mime);
+  }
+
+  void refuse(http::status st, std::string why) {
+    ++srv_.refused;
+    http::request<http::string_body> none;  // HTTP/1.1, not kept alive
+    none.keep_alive(false);
+    respond(none, st, std::move(why), "text/plain; charset=utf-8");
   }
 
   void respond(const http::request<http::string_body>& req, http::status st, std::string body, const std::string& mime) {
@@ -112,6 +131,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   beast::tcp_stream stream_;
   beast::flat_buffer buf_;
   std::optional<http::request_parser<http::string_body>> parser_;
+  std::unique_ptr<ConnectionSlot> slot_;  // moved to the WebSocket on an upgrade
 };
 
 }  // namespace
@@ -155,6 +175,7 @@ Server::Impl::Impl(Hub& h, ServerOptions o) : hub(h), opts(std::move(o)), token(
     throw std::runtime_error("--live: cannot listen on " + opts.address + ":" + std::to_string(opts.port) + ": " +
                              ec.message());
   port = acceptor.local_endpoint().port();
+  budget = connection_budget(Server::kMaxConnections);
 }
 
 std::vector<std::string> Server::Impl::hosts() const {
@@ -195,7 +216,25 @@ http::status Server::Impl::check(const http::request<http::string_body>& req, bo
 void Server::Impl::accept() {
   acceptor.async_accept(net::make_strand(ioc), [this](beast::error_code ec, tcp::socket s) {
     if (ec == net::error::operation_aborted) return;
-    if (!ec) std::make_shared<HttpSession>(*this, std::move(s))->read();
+    if (ec && accept_must_pause(ec.value())) {  // out of descriptors: serve the open ones, then try again
+      ++counts.pauses;
+      accept_timer.expires_after(kAcceptPause);
+      accept_timer.async_wait([this](beast::error_code tec) {
+        if (!tec) accept();
+      });
+      return;
+    }
+    if (!ec && open >= budget) {  // answered at once, before it costs a session
+      ++counts.over_budget;
+      static const std::string busy =
+          "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: 21\r\n"
+          "Connection: close\r\n\r\ntoo many connections\n";
+      [[maybe_unused]] const auto n = ::send(s.native_handle(), busy.data(), busy.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+      beast::error_code ignore;
+      s.close(ignore);
+    } else if (!ec) {
+      std::make_shared<HttpSession>(*this, std::move(s))->read();
+    }
     accept();
   });
 }
@@ -232,8 +271,8 @@ void Server::Impl::control(std::shared_ptr<WsSession> s, Json id, Json request) 
     answer["id"] = id;
     auto text = std::make_shared<const std::string>(json_text(answer));
     net::post(ioc, [this, s, text] {
-      s->send(text, true);
       control_busy = false;
+      s->answered(text);
     });
   });
 }
@@ -262,7 +301,11 @@ const std::string& Server::token() const { return impl_->token; }
 unsigned short Server::port() const { return impl_->port; }
 
 ServerStats Server::stats() const {
-  return {impl_->frames_sent.load(), impl_->frames_dropped.load(), impl_->refused.load(), impl_->clients.load()};
+  ServerStats s{impl_->frames_sent.load(), impl_->frames_dropped.load(), impl_->refused.load(), impl_->clients.load()};
+  s.connections = static_cast<std::uint64_t>(impl_->open.load());
+  s.over_budget = impl_->counts.over_budget.load();
+  s.accept_pauses = impl_->counts.pauses.load();
+  return s;
 }
 
 }  // namespace pneuma::live

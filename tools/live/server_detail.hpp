@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "pneuma/base/listeners.hpp"
 #include "pneuma/live/server.hpp"
 
 namespace pneuma::live {
@@ -23,6 +24,19 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
 class WsSession;
+
+/// One open connection in the server's count, from accept to close (an HTTP session's, then
+/// its WebSocket's).
+class ConnectionSlot {
+ public:
+  explicit ConnectionSlot(std::atomic<int>& open) : open_(open) { ++open_; }
+  ~ConnectionSlot() { --open_; }
+  ConnectionSlot(const ConnectionSlot&) = delete;
+  ConnectionSlot& operator=(const ConnectionSlot&) = delete;
+
+ private:
+  std::atomic<int>& open_;
+};
 
 struct Server::Impl {
   Impl(Hub& h, ServerOptions o);
@@ -36,6 +50,10 @@ struct Server::Impl {
   net::io_context ioc{1};
   tcp::acceptor acceptor{ioc};
   net::steady_timer frame_timer{ioc};
+  net::steady_timer accept_timer{ioc};  // the pause after accept() failed at the descriptor limit
+  int budget = 0;                       // connection_budget(Server::kMaxConnections)
+  std::atomic<int> open{0};             // connections now (changed on the server's thread)
+  ListenerCounts counts;
   std::thread thread;
   std::vector<std::weak_ptr<WsSession>> sessions;
   Json events = Json::array();  // every event so far (polled from the hub)
@@ -59,22 +77,36 @@ struct Server::Impl {
 
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:
-  WsSession(Server::Impl& srv, tcp::socket&& sock) : srv_(srv), ws_(std::move(sock)) {}
+  WsSession(Server::Impl& srv, tcp::socket&& sock, std::unique_ptr<ConnectionSlot> slot)
+      : srv_(srv), ws_(std::move(sock)), slot_(std::move(slot)) {}
   void run(http::request<http::string_body> req);
   /// Builds and queues this client's frame (new rows, new events, timing); on the server's thread.
   void frame(bool with_timing);
-  /// Queues a message; false (and counted) when the client is kMaxQueued frames behind.
+  /// Queues a message; a frame is dropped (false, counted) when the client is kMaxQueued
+  /// frames behind; a `must` message (the first, an answer, an error) never is.
   bool send(std::shared_ptr<const std::string> text, bool must = false);
+  /// The control socket's answer to this client's set or swap: queued, and the client's
+  /// next message read.
+  void answered(std::shared_ptr<const std::string> text);
 
  private:
   void read();
+  /// Reads the next message unless an answer is awaited or kMaxQueued answers wait to be sent
+  /// (then the client waits, in TCP, and nothing it sends is lost or unanswered).
+  void read_more();
   void on_message(const std::string& text);
   void write_next();
   Server::Impl& srv_;
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer in_;
-  std::deque<std::shared_ptr<const std::string>> out_;
-  bool writing_ = false, open_ = false;
+  std::unique_ptr<ConnectionSlot> slot_;
+  struct Out {
+    std::shared_ptr<const std::string> text;
+    bool must;
+  };
+  std::deque<Out> out_;
+  std::size_t musts_ = 0;  // `must` messages in out_
+  bool writing_ = false, open_ = false, awaiting_ = false, reading_ = false;
   std::vector<int> cols_;
   std::vector<std::string> names_;
   Json subscription_;  // the page's number for its current subscription

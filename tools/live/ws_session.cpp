@@ -28,7 +28,9 @@ void WsSession::run(http::request<http::string_body> req) {
 }
 
 void WsSession::read() {
+  reading_ = true;
   ws_.async_read(in_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    self->reading_ = false;
     if (ec) {
       if (self->open_) --self->srv_.clients;
       self->open_ = false;
@@ -37,8 +39,18 @@ void WsSession::read() {
     const std::string text = beast::buffers_to_string(self->in_.data());
     self->in_.consume(self->in_.size());
     self->on_message(text);
-    self->read();
+    self->read_more();
   });
+}
+
+void WsSession::read_more() {
+  if (open_ && !reading_ && !awaiting_ && musts_ < Server::kMaxQueued) read();
+}
+
+void WsSession::answered(std::shared_ptr<const std::string> text) {
+  awaiting_ = false;
+  send(std::move(text), true);
+  read_more();
 }
 
 void WsSession::on_message(const std::string& text) {
@@ -84,7 +96,8 @@ void WsSession::on_message(const std::string& text) {
       return refuse(srv_.opts.control_socket.empty() && srv_.hub.info.value("mode", "") == "view"
                         ? "a recorded log cannot be set or swapped"
                         : "this run was started without --live-control: the page may watch, not set or swap");
-    if (srv_.control_busy.exchange(true)) return refuse("another set or swap from a page is in progress");
+    if (srv_.control_busy.exchange(true)) return refuse("another page's set or swap is in progress");
+    awaiting_ = true;  // this page's next message is read once the answer has come
     Json req = {{"op", op}};  // only the keys the control socket takes
     for (const char* k : {"blocks", "block", "type", "params", "library"})
       if (m.contains(k)) req[k] = m[k];
@@ -125,13 +138,14 @@ void WsSession::frame(bool with_timing) {
 }
 
 bool WsSession::send(std::shared_ptr<const std::string> text, bool must) {
-  // an answer or the first message may pass a full queue, up to twice its bound
-  if (out_.size() >= (must ? 2 * Server::kMaxQueued : Server::kMaxQueued)) {
+  // musts_ is bounded by read_more(), which reads no message while kMaxQueued wait
+  if (!must && out_.size() - musts_ >= Server::kMaxQueued) {
     ++dropped_;
     ++srv_.frames_dropped;
     return false;
   }
-  out_.push_back(std::move(text));
+  out_.push_back({std::move(text), must});
+  if (must) ++musts_;
   if (!writing_) write_next();
   return true;
 }
@@ -143,15 +157,18 @@ void WsSession::write_next() {
   }
   writing_ = true;
   ws_.text(true);
-  ws_.async_write(net::buffer(*out_.front()), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+  ws_.async_write(net::buffer(*out_.front().text), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    if (self->out_.front().must) --self->musts_;
     self->out_.pop_front();
     if (ec) {
       self->writing_ = false;
       self->out_.clear();
+      self->musts_ = 0;
       return;
     }
     ++self->srv_.frames_sent;
     self->write_next();
+    self->read_more();
   });
 }
 

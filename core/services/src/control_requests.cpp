@@ -229,6 +229,7 @@ Json ControlServer::status() const {
           {"skipped", skipped.load()},
           {"wake_latency_us", {{"last", static_cast<double>(last_wake_ns.load()) / 1e3},
                                {"max", static_cast<double>(max_wake_ns.load()) / 1e3}}},
+          {"control_socket", {{"over_budget", counts_.over_budget.load()}, {"accept_pauses", counts_.pauses.load()}}},
           {"blocks", std::move(blocks)}};
 }
 

@@ -50,6 +50,7 @@ ControlServer::ControlServer(Graph& g, std::string path) : g_(g), path_(std::mov
     throw std::runtime_error("control socket '" + path_ + "': " + why);
   }
   if (::stat(path_.c_str(), &st) == 0) ino_ = st.st_ino;
+  budget_ = connection_budget(kMaxClients);
   if (::pipe2(wake_, O_CLOEXEC) != 0) {
     ::close(fd_);
     ::unlink(path_.c_str());
@@ -103,7 +104,12 @@ void ControlServer::serve() {
         timeout = timeout < 0 ? t : std::min(timeout, t);
       }
     if (in_flight_) timeout = timeout < 0 ? 1 : std::min(timeout, 1);  // the commit comes at a tick boundary
-    p.assign({{fd_, POLLIN, 0}, {wake_[0], POLLIN, 0}});
+    const bool paused = now < accept_after_;
+    if (paused) {
+      const int t = ms_until(accept_after_, now);
+      timeout = timeout < 0 ? t : std::min(timeout, t);
+    }
+    p.assign({{fd_, static_cast<short>(paused ? 0 : POLLIN), 0}, {wake_[0], POLLIN, 0}});
     for (const auto& c : clients_)
       p.push_back({c->fd, static_cast<short>(c->state == Client::State::reading   ? POLLIN
                                              : c->state == Client::State::writing ? POLLOUT
@@ -155,10 +161,17 @@ void ControlServer::serve() {
 void ControlServer::accept_clients() {
   for (;;) {
     const int fd = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
-    if (fd < 0) return;
+    if (fd < 0) {
+      if (accept_must_pause(errno)) {  // out of descriptors: serve the open ones, then try again
+        ++counts_.pauses;
+        accept_after_ = Clock::now() + kAcceptPause;
+      }
+      return;
+    }
     std::string why;
-    if (clients_.size() >= static_cast<std::size_t>(kMaxClients)) {
-      const std::string busy = json_text({{"ok", false}, {"error", "busy: " + std::to_string(kMaxClients) +
+    if (clients_.size() >= static_cast<std::size_t>(budget_)) {
+      ++counts_.over_budget;
+      const std::string busy = json_text({{"ok", false}, {"error", "busy: " + std::to_string(budget_) +
                                                                        " requests are being served; try again"}}) + "\n";
       [[maybe_unused]] auto n = ::send(fd, busy.data(), busy.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
       ::close(fd);

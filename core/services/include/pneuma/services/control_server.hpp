@@ -17,7 +17,9 @@
 // next tick boundary (on_tick_boundary()).
 //
 // No client can stop or stall the run: the server serves up to kMaxClients connections
-// at once from one poll loop (a slow client holds only its own slot), each request has
+// at once from one poll loop (a slow client holds only its own slot; fewer when the
+// descriptor limit is low, one more answered "busy" and closed; accepting pauses at the
+// descriptor limit: pneuma/base/listeners.hpp), each request has
 // one deadline for the whole of it (kRequestMs from the connection, never restarted by
 // a byte), answers are sent with MSG_NOSIGNAL (a client that hung up is a closed
 // connection, not a SIGPIPE), and the stepping thread only ever pops a pointer from a
@@ -26,6 +28,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -37,6 +40,7 @@
 #include "pneuma/runtime/graph.hpp"
 #include "pneuma/runtime/runner.hpp"
 #include "pneuma/base/json.hpp"
+#include "pneuma/base/listeners.hpp"
 #include "pneuma/runtime/swap.hpp"
 #include "pneuma/spsc_queue.hpp"
 
@@ -123,6 +127,9 @@ class ControlServer final : public RunService {
   int wake_[2] = {-1, -1};
   std::thread thread_;
   std::vector<std::unique_ptr<Client>> clients_;
+  int budget_ = kMaxClients;  // connection_budget(kMaxClients)
+  std::chrono::steady_clock::time_point accept_after_{};  // accepting paused until (descriptor limit)
+  ListenerCounts counts_;
   std::unique_ptr<InFlight> in_flight_;  // one request at a time: commits never overlap
   std::vector<std::unique_ptr<InFlight>> abandoned_;  // given up on while queued; freed after the run
   SpscQueue<Batch*> to_rt_{4};

@@ -11,7 +11,11 @@
 // Bounded whatever a browser does: at most kMaxClients WebSockets, 64 KiB per message
 // in, one frame per client per 1/60 s out with at most `rows_per_frame` rows of at most
 // kMaxSignals signals, and at most kMaxQueued frames waiting per client: a client that
-// reads slower loses frames, counted (stats().frames_dropped and on its page).
+// reads slower loses frames, counted (stats().frames_dropped and on its page); answers to
+// its sets and swaps are never dropped: the next message is read once the last answer is
+// on its way. At most kMaxConnections connections at once (fewer when the descriptor limit
+// is low: connection_budget), one more answered 503 and closed; a request header over
+// kMaxHeader bytes is answered 431, a body over kMaxBody 413, a malformed request 400.
 #pragma once
 
 #include <atomic>
@@ -35,11 +39,16 @@ struct ServerOptions {
 
 struct ServerStats {
   std::uint64_t frames_sent = 0, frames_dropped = 0, refused = 0, clients = 0;
+  std::uint64_t connections = 0;   ///< open now (HTTP and WebSocket)
+  std::uint64_t over_budget = 0;   ///< connections answered 503 and closed, over the budget
+  std::uint64_t accept_pauses = 0;  ///< accept() failures at the descriptor limit (each paused accepting)
 };
 
 class Server {
  public:
   static constexpr int kMaxClients = 8;
+  static constexpr int kMaxConnections = 64;
+  static constexpr std::size_t kMaxHeader = 8 * 1024, kMaxBody = 16 * 1024;
   static constexpr std::size_t kMaxQueued = 4, kMaxSignals = 32, kMaxMessage = 64 * 1024;
   /// Reads the page's files and binds; throws std::runtime_error naming what failed.
   Server(Hub& hub, ServerOptions o);
