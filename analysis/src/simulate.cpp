@@ -56,7 +56,8 @@ void check_array_budget(std::int64_t ticks, std::size_t columns, std::int64_t pe
                                 "less often, or run it with a log file (pneuma run --log)");
 }
 
-ArrayRun run_into_arrays(Graph& g, std::vector<SignalRef> columns, std::int64_t ticks, std::int64_t period_ticks) {
+ArrayRun run_into_arrays(Graph& g, std::vector<SignalRef> columns, std::int64_t ticks, std::int64_t period_ticks,
+                         const std::atomic<int>* stop) {
   check_array_budget(ticks, columns.size(), period_ticks);
   ArrayRun out;
   period_ticks = period_ticks < 1 ? 1 : period_ticks;
@@ -68,6 +69,7 @@ ArrayRun run_into_arrays(Graph& g, std::vector<SignalRef> columns, std::int64_t 
   ro.columns = std::move(columns);
   ro.log_period_ticks = period_ticks;
   ro.sink = out.sink.get();
+  ro.stop = stop;
   out.result = run_graph(g, ro);
   return out;
 }

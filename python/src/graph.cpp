@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "convert.hpp"
+#include "interruptible.hpp"
 #include "pneuma/services/describe.hpp"
 #include "pneuma/base/json.hpp"
 #include "pneuma/base/units.hpp"
@@ -69,23 +70,21 @@ class PyGraph {
 
   /// The C++ part of run(), called with the GIL released; `g` null: a fresh instance.
   analysis::ArrayRun run_native(std::unique_ptr<Graph> g, const std::optional<std::int64_t>& duration_ns,
-                             const std::optional<std::vector<std::string>>& signals) const {
+                             const std::optional<std::vector<std::string>>& signals,
+                             const std::atomic<int>* stop = nullptr) const {
     if (!g) g = build();
     const std::int64_t ticks = analysis::run_ticks(*g, duration_ns);
     auto cols = analysis::resolve_signals(*g, signals.value_or(std::vector<std::string>{}));
     const auto& ls = g->spec().log;
     const std::int64_t period = ls.period_ns ? ls.period_ns / g->tick_ns() : 1;
-    return analysis::run_into_arrays(*g, std::move(cols), ticks, period);
+    return analysis::run_into_arrays(*g, std::move(cols), ticks, period, stop);
   }
 
   Result run(const std::optional<std::string>& duration, const std::optional<std::vector<std::string>>& signals) {
     const auto dur = duration_of(duration);
     auto g = take_fresh();
-    analysis::ArrayRun run;
-    {
-      py::gil_scoped_release nogil;
-      run = run_native(std::move(g), dur, signals);
-    }
+    analysis::ArrayRun run = run_interruptible(
+        [&](const std::atomic<int>* stop) { return run_native(std::move(g), dur, signals, stop); });
     Result r;
     r.ticks = run.result.ticks;
     r.faulted = run.result.faulted || run.result.interrupted;

@@ -116,3 +116,33 @@ def test_two_graphs_first_runs_from_two_threads_in_a_fresh_process():
         except subprocess.TimeoutExpired:
             raise AssertionError("two first runs from two threads deadlocked")
         assert p.returncode == 0 and p.stdout.strip() == "done", p.stderr
+
+
+LONG_RUN = """
+import sys
+import pneuma
+g = pneuma.load(sys.argv[1], set={"log.period": "10s"})
+print("running", flush=True)
+try:
+    g.run(duration="10000000s", signals=["amp.y"])  # hours of simulation
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+
+
+def test_ctrl_c_stops_a_run_in_progress():
+    import signal
+    import subprocess
+    import sys
+    p = subprocess.Popen([sys.executable, "-c", LONG_RUN, src("configs", "examples", "demo.yaml")],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().strip() == "running"
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=120)  # the run itself would take hours
+    except subprocess.TimeoutExpired:
+        p.kill()
+        p.communicate()
+        raise AssertionError("Ctrl-C did not stop Graph.run() in progress")
+    assert out.strip() == "interrupted", (out, err)

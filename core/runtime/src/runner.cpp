@@ -79,8 +79,9 @@ bool TickRunner::run_one(std::int64_t n, std::int64_t* block_ns) {
     if (logger_) logger_->sample(n + 1);  // the safe state, one tick later
     return false;
   }
-  if (stop_requested()) {
-    const int sig = stop_signal();
+  const int asked = stop_ != nullptr ? stop_->load(std::memory_order_relaxed) : 0;
+  if (stop_requested() || asked != 0) {
+    const int sig = stop_requested() ? stop_signal() : asked;
     r_.interrupted = true;
     r_.reason = "stopped by " + signal_name(sig) + " at t = " + format_seconds(n * g_.tick_ns()) + " s";
     r_.events.push_back({n, "stop", "", r_.reason});
@@ -124,7 +125,7 @@ RunResult run_graph(Graph& g, const RunOptions& o) {
   g.activate();
   if (o.on_start) o.on_start();
   if (o.service) o.service->start(&events);
-  detail::TickRunner tr(g, r, logger.get(), events, g.spec().nan_is_fault, o.tap);
+  detail::TickRunner tr(g, r, logger.get(), events, g.spec().nan_is_fault, o.tap, o.stop);
   if (o.pacing != Pacing::none) {
     detail::run_paced(g, o, tr, r);
   } else {

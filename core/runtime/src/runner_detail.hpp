@@ -7,8 +7,9 @@ namespace pneuma::detail {
 
 class TickRunner {
  public:
-  TickRunner(Graph& g, RunResult& r, Logger* logger, EventLog& events, bool nan_check, Logger* tap = nullptr)
-      : g_(g), r_(r), logger_(logger), tap_(tap), events_(events), nan_check_(nan_check) {}
+  TickRunner(Graph& g, RunResult& r, Logger* logger, EventLog& events, bool nan_check, Logger* tap = nullptr,
+             const std::atomic<int>* stop = nullptr)
+      : g_(g), r_(r), logger_(logger), tap_(tap), stop_(stop), events_(events), nan_check_(nan_check) {}
   /// Runs tick n; false when the run must stop (fault or signal; safe state entered).
   /// With `block_ns`, each block's execution time is written there (Graph::tick_timed).
   bool run_one(std::int64_t n, std::int64_t* block_ns = nullptr);
@@ -22,6 +23,7 @@ class TickRunner {
   RunResult& r_;
   Logger* logger_;
   Logger* tap_;  // RunOptions::tap
+  const std::atomic<int>* stop_;  // RunOptions::stop
   EventLog& events_;
   std::size_t swaps_seen_ = 0;  // scheduled swaps already posted to events_
   bool nan_check_;

@@ -37,7 +37,9 @@ inline constexpr std::uint64_t kMaxArrayValues = 1ull << 28;
 void check_array_budget(std::int64_t ticks, std::size_t columns, std::int64_t period_ticks);
 
 /// Runs `ticks` ticks logging `columns` every `period_ticks` into a MemorySink (its rows
-/// reserved: the tick does not wait on a reallocation). Checks the budget first.
-ArrayRun run_into_arrays(Graph& g, std::vector<SignalRef> columns, std::int64_t ticks, std::int64_t period_ticks);
+/// reserved: the tick does not wait on a reallocation). Checks the budget first. `stop`:
+/// RunOptions::stop.
+ArrayRun run_into_arrays(Graph& g, std::vector<SignalRef> columns, std::int64_t ticks, std::int64_t period_ticks,
+                         const std::atomic<int>* stop = nullptr);
 
 }  // namespace pneuma::analysis

@@ -77,6 +77,10 @@ struct RunOptions {
   /// Paced runs: each tick's wake-up lateness and execution time, pushed by the stepping
   /// thread (dropped when full, never waited for). Null: none.
   SpscQueue<TickTiming>* timing_tap = nullptr;
+  /// This run's own stop request, besides the process's signal handlers: a signal number
+  /// stored here (by another thread) stops the run after the tick as that signal would
+  /// (safe state, stop event, "stopped by SIG..."). Null: none.
+  const std::atomic<int>* stop = nullptr;
 };
 
 /// Timing of a wall-clock run.
