@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 #include "pneuma/services/describe.hpp"
@@ -61,6 +62,12 @@ std::string value_text(const YNode* n) {
   return j.is_string() ? j.get<std::string>() : j.dump();
 }
 
+std::vector<SignalRef> every_signal(const Graph& g) {
+  std::string why;
+  auto s = g.signals("all", why);
+  return s ? *s : std::vector<SignalRef>{};
+}
+
 Json param_json(const ParamInfo& p) {
   return {{"name", p.name}, {"kind", p.kind}, {"unit", p.unit}, {"default", p.def},
           {"range", p.range}, {"required", p.required}, {"doc", p.doc}};
@@ -101,7 +108,25 @@ Json graph_info(const Graph& g) {
       for (const auto& p : d.params) params.push_back(param_json(p));
       types.push_back({{"type", d.name}, {"doc", d.doc}, {"params", std::move(params)}});
     }
-  return {{"graph", g.spec().file}, {"tick_s", g.tick_s()}, {"blocks", std::move(blocks)}, {"types", std::move(types)}};
+  // the columns of the graph's log section, and every role's signal as the columns that
+  // hold it (an input role reads its source's column; a constant input has none)
+  std::map<const void*, std::string> column_of;
+  for (const SignalRef& s : every_signal(g)) column_of.emplace(s.ptr, s.name);
+  Json logged = Json::array();
+  if (!g.spec().log.all && !g.spec().log.signals.empty()) {
+    Diagnostics quiet;
+    for (const SignalRef& s : log_columns(g, quiet)) logged.push_back(s.name);
+  }
+  Json roles = Json::array();
+  for (const RoleSpec& r : g.spec().roles) {
+    Json columns = Json::array();
+    if (const auto s = g.role_signals(r.name))
+      for (const SignalRef& e : *s)
+        if (const auto c = column_of.find(e.ptr); c != column_of.end()) columns.push_back(c->second);
+    roles.push_back({{"name", r.name}, {"signal", r.signal}, {"columns", std::move(columns)}});
+  }
+  return {{"graph", g.spec().file}, {"tick_s", g.tick_s()}, {"blocks", std::move(blocks)}, {"types", std::move(types)},
+          {"log_signals", std::move(logged)}, {"roles", std::move(roles)}};
 }
 
 PrivateSocket::PrivateSocket() {
@@ -117,11 +142,6 @@ PrivateSocket::~PrivateSocket() {
 }
 
 namespace {
-std::vector<SignalRef> every_signal(const Graph& g) {
-  std::string why;
-  auto s = g.signals("all", why);
-  return s ? *s : std::vector<SignalRef>{};
-}
 std::vector<std::string> names_of(const std::vector<SignalRef>& s) {
   std::vector<std::string> n;
   for (const auto& r : s) n.push_back(r.name);

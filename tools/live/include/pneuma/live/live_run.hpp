@@ -21,7 +21,9 @@ std::string www_dir();
 
 /// The page's static facts about a graph: its blocks in schedule order (type, period,
 /// inputs with their sources, outputs, parameters with units, ranges and the values
-/// configured) and the block types of the libraries it loaded (for the swap form).
+/// configured), the block types of the libraries it loaded (for the swap form), the
+/// columns its log section names ("log_signals", empty when it logs every signal) and its
+/// roles ("roles": name, signal, the columns holding the signal's elements).
 Json graph_info(const Graph& g);
 
 /// A private folder (mkdtemp, mode 0700) holding the control socket a page's set and
