@@ -167,42 +167,299 @@ function addEvent(e) {
 }
 
 // ---- graph -----------------------------------------------------------------------
-// Rows by depth (a block one below the latest block it reads from, earlier in the
-// schedule); a wire from a later block (a loop closed through state) is dashed.
-function drawGraph(blocks) {
-  const ns = 'http://www.w3.org/2000/svg', at = new Map(), depth = new Map(), col = [];
-  for (const b of blocks) {
-    let d = 0;
-    for (const i of b.inputs) if (i.from && depth.has(i.from)) d = Math.max(d, depth.get(i.from) + 1);
-    depth.set(b.name, d);
-    (col[d] = col[d] || []).push(b);
+// A layered drawing (Sugiyama's method), sources at the top:
+//  1. cycles: a wire from a block later in the schedule (or from the block itself) to an
+//     earlier one is a loop closed through state; it is reversed for the layering and
+//     drawn dashed with its arrow upwards, a back wire;
+//  2. layers: the longest path from the sources, then a block with more wires out than in
+//     moves down to just above its first reader (shorter wires);
+//  3. a wire across several layers passes through a dummy node in each layer between, so
+//     that it runs in a lane between boxes, never through one;
+//  4. order within the layers: barycenter sweeps down and up, each followed by swaps of
+//     neighbours while they remove crossings; the order with the fewest crossings is kept;
+//  5. x: segments that cross no other made vertical (a long wire's lane first), then the
+//     columns so formed moved to their other neighbours' weighted mean within the room
+//     the layers' spacing leaves them;
+//  6. the SVG's viewBox is the drawing's box; it is as wide as its column, never wider than
+//     its natural size, and as tall as that width makes it.
+const GRAPH = { font: '11px sans-serif', bold: 'bold 11px sans-serif', boxH: 34, gapY: 38, margin: 8, loop: 14,
+  sep: { node: 18, dummy: 10, dummies: 8 } };
+
+function textWidth(text, font) {
+  const c = textWidth.ctx || (textWidth.ctx = document.createElement('canvas').getContext('2d'));
+  c.font = font;
+  return c.measureText(text).width;
+}
+
+const blockTitle = (b) => `${b.order + 1}. ${b.name}`;
+const blockSubtitle = (b) => b.type + (b.period_s !== tickS ? ` /${+(b.period_s * 1e3).toPrecision(6)} ms` : '');
+
+// Positions for `blocks` (the info's, in schedule order): {width, height, nodes, wires,
+// crossings}; a node is {block, x, y, w, h} (x, y its top left corner), a wire {from, to,
+// ports, back, d} (d: the SVG path, drawn from the upper end to the lower one).
+function layoutGraph(blocks, measure = textWidth) {
+  const G = GRAPH, N = blocks.length, index = new Map(blocks.map((b, i) => [b.name, i]));
+  const byOrder = [...blocks.keys()].sort((x, y) => (blocks[x].order ?? x) - (blocks[y].order ?? y) || x - y);
+  const rank = new Array(N);
+  byOrder.forEach((n, i) => { rank[n] = i; });
+
+  // 1. one wire per (source, reader), carrying its ports; back wires reversed
+  const wires = new Map();
+  blocks.forEach((b, v) => {
+    for (const i of b.inputs || []) {
+      if (!i.from || !index.has(i.from)) continue;
+      const u = index.get(i.from), key = `${u} ${v}`;
+      if (!wires.has(key)) wires.set(key, { u, v, ports: [], back: rank[u] >= rank[v] });
+      wires.get(key).ports.push(`${i.source || i.from} → ${b.name}.${i.name}`);
+    }
+  });
+  const edges = [], loops = [];
+  for (const w of wires.values()) {
+    if (w.u === w.v) { loops.push(w); continue; }
+    [w.a, w.b] = w.back ? [w.v, w.u] : [w.u, w.v];  // a above b
+    w.id = edges.length;
+    edges.push(w);
   }
-  const W = 150, H = 38, gx = 14, gy = 22;
-  col.forEach((c, y) => c.forEach((b, x) => at.set(b.name, { x: 10 + x * (W + gx), y: 10 + y * (H + gy) })));
-  const h = 20 + col.length * (H + gy), w = 20 + Math.max(1, ...col.map((c) => c.length)) * (W + gx);
-  const svg = document.createElementNS(ns, 'svg');
-  svg.setAttribute('viewBox', `0 0 ${w} ${h}`);
-  svg.setAttribute('width', Math.min(w, 460));
-  const add = (tag, attrs, text) => {
+
+  // 2. layers
+  const up = blocks.map(() => []), down = blocks.map(() => []);
+  for (const e of edges) { down[e.a].push(e); up[e.b].push(e); }
+  const layer = new Array(N).fill(0);
+  for (const n of byOrder) for (const e of up[n]) layer[n] = Math.max(layer[n], layer[e.a] + 1);
+  for (const n of [...byOrder].reverse()) {
+    if (down[n].length <= up[n].length) continue;
+    const above = Math.min(...down[n].map((e) => layer[e.b])) - 1;
+    if (above > layer[n]) layer[n] = above;
+  }
+  const L = N ? Math.max(...layer) + 1 : 0;
+
+  // 3. nodes: the blocks, then a dummy per layer a wire crosses
+  const hasLoop = new Set(loops.map((w) => w.u));
+  const nodes = blocks.map((b, i) => {
+    const w = Math.max(56, measure(blockTitle(b), G.bold), measure(blockSubtitle(b), G.font)) + 12;
+    return { id: i, block: b, layer: layer[i], dummy: false, w, room: w + (hasLoop.has(i) ? G.loop : 0) };
+  });
+  for (const e of edges) {
+    e.chain = [e.a];
+    for (let l = layer[e.a] + 1; l < layer[e.b]; ++l) {
+      nodes.push({ id: nodes.length, layer: l, dummy: true, room: 0 });
+      e.chain.push(nodes.length - 1);
+    }
+    e.chain.push(e.b);
+  }
+  const ups = nodes.map(() => []), downs = nodes.map(() => []);
+  for (const e of edges) for (let k = 0; k + 1 < e.chain.length; ++k) {
+    downs[e.chain[k]].push(e.chain[k + 1]);
+    ups[e.chain[k + 1]].push(e.chain[k]);
+  }
+
+  // 4. order: depth first from the sources in schedule order, then sweeps
+  const layers = Array.from({ length: L }, () => []), seen = new Set();
+  const visit = (n) => {
+    if (seen.has(n)) return;
+    seen.add(n);
+    layers[nodes[n].layer].push(n);
+    for (const m of downs[n]) visit(m);
+  };
+  for (const n of byOrder) visit(n);
+  const pos = new Array(nodes.length);
+  const number = () => layers.forEach((ly) => ly.forEach((n, i) => { pos[n] = i; }));
+  number();
+  const crossings = () => {
+    let c = 0;
+    for (let l = 0; l + 1 < L; ++l) {
+      const segs = [];
+      for (const n of layers[l]) for (const m of downs[n]) segs.push([pos[n], pos[m]]);
+      for (let i = 0; i < segs.length; ++i) for (let j = i + 1; j < segs.length; ++j)
+        if ((segs[i][0] - segs[j][0]) * (segs[i][1] - segs[j][1]) < 0) ++c;
+    }
+    return c;
+  };
+  const barycenter = (l, nb) => {
+    const key = new Map(layers[l].map((n) => [n, nb[n].length ? nb[n].reduce((s, m) => s + pos[m], 0) / nb[n].length : pos[n]]));
+    layers[l].sort((x, y) => key.get(x) - key.get(y) || pos[x] - pos[y]);
+    layers[l].forEach((n, i) => { pos[n] = i; });
+  };
+  const pairCross = (x, y, nb) => {  // crossings of x's and y's wires to one side, x left of y
+    let c = 0;
+    for (const p of nb[x]) for (const q of nb[y]) if (pos[p] > pos[q]) ++c;
+    return c;
+  };
+  const transpose = () => {
+    for (let round = 0, better = true; better && round < 20; ++round) {
+      better = false;
+      for (const ly of layers) for (let i = 0; i + 1 < ly.length; ++i) {
+        const x = ly[i], y = ly[i + 1];
+        if (pairCross(y, x, ups) + pairCross(y, x, downs) < pairCross(x, y, ups) + pairCross(x, y, downs)) {
+          ly[i] = y; ly[i + 1] = x; pos[y] = i; pos[x] = i + 1; better = true;
+        }
+      }
+    }
+  };
+  transpose();
+  let best = layers.map((ly) => [...ly]), fewest = crossings();
+  for (let it = 0; it < 24 && fewest > 0; ++it) {
+    if (it % 2 === 0) for (let l = 1; l < L; ++l) barycenter(l, ups);
+    else for (let l = L - 2; l >= 0; --l) barycenter(l, downs);
+    transpose();
+    const c = crossings();
+    if (c < fewest) { fewest = c; best = layers.map((ly) => [...ly]); }
+  }
+  best.forEach((ly, l) => { layers[l] = ly; });
+  number();
+
+  // 5. x of each node's centre (of its room: its box and, with a loop, the loop's lane).
+  // Wire segments between neighbouring layers are aligned, made vertical, where they do
+  // not cross one aligned before them: dummy to dummy first (a long wire runs straight
+  // between its bends at its ends), then box to box, each by how near its ends are to the
+  // median of the other end's neighbours. Aligned nodes are a column that moves as one;
+  // the columns are packed to the left under the spacing of the layers' neighbours, then
+  // moved in turn, sweeping right and left, to their other neighbours' weighted mean (1
+  // between boxes, 2 from a box to a dummy, 8 between dummies) within their room.
+  const gap = (x, y) => (nodes[x].room + nodes[y].room) / 2 +
+    (nodes[x].dummy && nodes[y].dummy ? G.sep.dummies : nodes[x].dummy || nodes[y].dummy ? G.sep.dummy : G.sep.node);
+  const X = new Array(nodes.length);
+  const above = new Array(nodes.length).fill(-1), below = new Array(nodes.length).fill(-1);
+  const median = (list) => {
+    const s = list.map((m) => pos[m]).sort((p, q) => p - q);
+    return s.length ? (s[(s.length - 1) >> 1] + s[s.length >> 1]) / 2 : 0;
+  };
+  const segments = [];
+  for (const n of nodes) for (const m of downs[n.id])
+    segments.push({ u: n.id, v: m, kind: (n.dummy ? 0 : 1) + (nodes[m].dummy ? 0 : 1),
+      off: Math.abs(pos[n.id] - median(ups[m])) + Math.abs(pos[m] - median(downs[n.id])) });
+  segments.sort((p, q) => p.kind - q.kind || p.off - q.off || nodes[p.u].layer - nodes[q.u].layer || pos[p.u] - pos[q.u]);
+  const straight = Array.from({ length: L }, () => []);
+  for (const { u, v, kind } of segments) {
+    if (kind === 1 || below[u] >= 0 || above[v] >= 0) continue;
+    const l = nodes[u].layer;
+    if (straight[l].some(([p, q]) => (pos[p] - pos[u]) * (pos[q] - pos[v]) < 0)) continue;
+    straight[l].push([u, v]);
+    below[u] = v;
+    above[v] = u;
+  }
+  const column = new Array(nodes.length), columns = [];
+  for (const n of nodes) if (above[n.id] < 0) {
+    const members = [];
+    for (let m = n.id; m >= 0; m = below[m]) { column[m] = columns.length; members.push(m); }
+    columns.push(members);
+  }
+  const leftOf = new Map(), rightOf = new Map();
+  for (const ly of layers) for (let i = 1; i < ly.length; ++i) { leftOf.set(ly[i], ly[i - 1]); rightOf.set(ly[i - 1], ly[i]); }
+  const cx = new Array(columns.length).fill(0), after = columns.map(() => []), before = columns.map(() => 0);
+  for (const [n, l] of leftOf) { after[column[l]].push([column[n], gap(l, n)]); ++before[column[n]]; }
+  const ready = columns.map((_, c) => c).filter((c) => !before[c]);
+  let packed = 0;
+  while (ready.length) {
+    const c = ready.pop();
+    ++packed;
+    for (const [d, g] of after[c]) {
+      cx[d] = Math.max(cx[d], cx[c] + g);
+      if (!--before[d]) ready.push(d);
+    }
+  }
+  if (packed === columns.length) {
+    const pull = (n, m) => (nodes[n].dummy ? nodes[m].dummy ? 8 : 2 : nodes[m].dummy ? 2 : 1);
+    const byX = columns.map((_, c) => c);
+    for (let it = 0; it < 60; ++it) {
+      byX.sort((p, q) => (it % 2 ? cx[q] - cx[p] : cx[p] - cx[q]));
+      for (const c of byX) {
+        let lo = -Infinity, hi = Infinity, sum = 0, weight = 0;
+        for (const m of columns[c]) {
+          if (leftOf.has(m)) lo = Math.max(lo, cx[column[leftOf.get(m)]] + gap(leftOf.get(m), m));
+          if (rightOf.has(m)) hi = Math.min(hi, cx[column[rightOf.get(m)]] - gap(m, rightOf.get(m)));
+          for (const k of [...ups[m], ...downs[m]]) if (column[k] !== c) { sum += pull(m, k) * cx[column[k]]; weight += pull(m, k); }
+        }
+        if (weight) cx[c] = Math.min(hi, Math.max(lo, sum / weight));
+      }
+    }
+    for (const n of nodes) X[n.id] = cx[column[n.id]];
+  } else {  // (the alignment keeps the columns in order; should it not: each layer packed)
+    for (const ly of layers) ly.forEach((n, i) => { X[n] = i ? X[ly[i - 1]] + gap(ly[i - 1], n) : nodes[n].room / 2; });
+  }
+  const left = Math.min(...nodes.map((n) => X[n.id] - n.room / 2)), right = Math.max(...nodes.map((n) => X[n.id] + n.room / 2));
+  const dx = G.margin - left, top = (l) => G.margin + l * (G.boxH + G.gapY);
+  for (const n of nodes) {
+    X[n.id] += dx;
+    n.x = X[n.id] - n.room / 2;
+    n.y = top(n.layer);
+  }
+
+  // wires: where they leave a box's bottom and enter a box's top, spread in the order of
+  // their other ends; between layers a curve, through a dummy's layer a straight lane
+  const ends = new Map();  // `${node} ${side}` → [[wire, k, other x]]
+  const spread = (n, side, e, k, otherX) => {
+    const key = `${n} ${side}`;
+    if (!ends.has(key)) ends.set(key, []);
+    ends.get(key).push([e, k, otherX]);
+  };
+  for (const e of edges) {
+    spread(e.a, 'bottom', e, 0, X[e.chain[1]]);
+    spread(e.b, 'top', e, e.chain.length - 1, X[e.chain[e.chain.length - 2]]);
+  }
+  const at = new Map();
+  for (const [key, list] of ends) {
+    const n = nodes[Number(key.split(' ')[0])], m = list.length;
+    list.sort((p, q) => p[2] - q[2]);
+    const step = m > 1 ? Math.min(14, (n.w - 16) / (m - 1)) : 0;
+    list.forEach(([e, k], i) => at.set(`${e.id} ${k}`, n.x + n.w / 2 + (i - (m - 1) / 2) * step));
+  }
+  const out = [];
+  for (const e of edges) {
+    const xs = e.chain.map((n, k) => (nodes[n].dummy ? X[n] : at.get(`${e.id} ${k}`)));
+    let y = top(layer[e.a]) + G.boxH;
+    const d = [`M${xs[0].toFixed(1)},${y}`];
+    for (let k = 1; k < xs.length; ++k) {
+      const yt = top(nodes[e.chain[k]].layer), h = (yt - y) / 2;
+      d.push(`C${xs[k - 1].toFixed(1)},${y + h} ${xs[k].toFixed(1)},${yt - h} ${xs[k].toFixed(1)},${yt}`);
+      y = yt;
+      if (k + 1 < xs.length) { y += G.boxH; d.push(`L${xs[k].toFixed(1)},${y}`); }
+    }
+    out.push({ from: blocks[e.u].name, to: blocks[e.v].name, ports: e.ports, back: e.back, d: d.join(' ') });
+  }
+  for (const w of loops) {  // a block reading itself: a loop in the lane at its box's right
+    const n = nodes[w.u], r = n.x + n.w, y0 = n.y + 8, y1 = n.y + G.boxH - 8;
+    out.push({ from: blocks[w.u].name, to: blocks[w.u].name, ports: w.ports, back: true, loop: true,
+      d: `M${r},${y1} C${r + G.loop},${y1} ${r + G.loop},${y0} ${r},${y0}` });
+  }
+  const real = nodes.filter((n) => !n.dummy).map((n) => ({ block: n.block, x: n.x, y: n.y, w: n.w, h: G.boxH }));
+  return { width: right - left + 2 * G.margin, height: L ? top(L - 1) + G.boxH + G.margin : 0, nodes: real, wires: out,
+    crossings: fewest, layers: L };
+}
+
+function drawGraph(blocks) {
+  if (!blocks.length) return $('graph').replaceChildren('no graph (pneuma view LOG --graph GRAPH shows it)');
+  const ns = 'http://www.w3.org/2000/svg', g = layoutGraph(blocks);
+  pneuma.graph = g;
+  const make = (tag, attrs, ...kids) => {
     const e = document.createElementNS(ns, tag);
     for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-    if (text !== undefined) e.textContent = text;
-    svg.append(e);
+    for (const k of kids) e.append(k);
     return e;
   };
-  for (const b of blocks) for (const i of b.inputs) {
-    if (!i.from || !at.has(i.from)) continue;
-    const s = at.get(i.from), t = at.get(b.name), back = depth.get(i.from) >= depth.get(b.name);
-    add('path', { d: `M${s.x + W / 2},${s.y + H} C${s.x + W / 2},${s.y + H + gy} ${t.x + W / 2},${t.y - gy} ${t.x + W / 2},${t.y}`,
-      fill: 'none', stroke: back ? '#c66' : '#889', 'stroke-dasharray': back ? '4 3' : '' });
+  const W = Math.ceil(g.width), H = Math.ceil(g.height);
+  const svg = make('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', 'aria-label': 'the graph, in layers' });
+  svg.style.cssText = `display: block; margin: 0 auto; width: 100%; max-width: ${W}px; height: auto`;
+  const arrow = (id, color) => make('marker', { id, viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 7, markerHeight: 7,
+    orient: 'auto-start-reverse', markerUnits: 'userSpaceOnUse' }, make('path', { d: 'M0,1 L10,5 L0,9 z', fill: color }));
+  svg.append(make('defs', {}, arrow('arrow', '#889'), arrow('arrow-back', '#c66')));
+  for (const w of g.wires) {
+    const attrs = { d: w.d, fill: 'none', class: w.back ? 'wire back' : 'wire', stroke: w.back ? '#c66' : '#889' };
+    if (w.back) Object.assign(attrs, { 'stroke-dasharray': '4 3', [w.loop ? 'marker-end' : 'marker-start']: 'url(#arrow-back)' });
+    else attrs['marker-end'] = 'url(#arrow)';
+    svg.append(make('path', attrs, make('title', {}, w.ports.join('\n') + (w.back ? '\n(read a tick later: a loop through state)' : ''))));
   }
-  for (const b of blocks) {
-    const p = at.get(b.name);
-    add('rect', { x: p.x, y: p.y, width: W, height: H, rx: 5, fill: '#f4f7fb', stroke: '#557' });
-    add('text', { x: p.x + 6, y: p.y + 16 }, `${b.order + 1}. ${b.name}`);
-    add('text', { x: p.x + 6, y: p.y + 32, fill: '#667' }, b.type + (b.period_s !== tickS ? ` /${b.period_s * 1e3} ms` : ''));
+  for (const n of g.nodes) {
+    const b = n.block;
+    const ports = [...(b.inputs || []).map((i) => `in  ${i.name} ← ${i.source}`), ...(b.outputs || []).map((o) => `out ${o.name} ${o.type} ${o.unit}`)];
+    const box = make('g', { class: 'node', 'data-block': b.name },
+      make('title', {}, `${b.name}: ${b.type}\n${ports.join('\n')}`),
+      make('rect', { x: n.x, y: n.y, width: n.w, height: n.h, rx: 5, fill: '#f4f7fb', stroke: '#557' }),
+      make('text', { x: n.x + 6, y: n.y + 14, class: 'title' }, blockTitle(b)),
+      make('text', { x: n.x + 6, y: n.y + 28, fill: '#667' }, blockSubtitle(b)));
+    svg.append(box);
   }
-  $('graph').replaceChildren(blocks.length ? svg : 'no graph (pneuma view LOG --graph GRAPH shows it)');
+  $('graph').replaceChildren(svg);
 }
 
 // ---- parameters and swap ---------------------------------------------------------
