@@ -49,8 +49,41 @@ function onInfo(info) {
   drawGraph(info.blocks);
   buildParams(info.blocks, info.control);
   buildSwap(info.blocks, info.types, info.control);
-  if (!pneuma.panels.length) addPanel(info.columns.slice(0, 1));
+  if (!pneuma.panels.length) for (const signals of firstPlots(info)) addPanel(signals);
   subscribe();
+}
+
+// The plots the page opens on: the signals the graph's log section names, then its roles'
+// (each as the columns of this run or log that hold it), or, when the graph names none,
+// every column. Real values first: flags and counts (bool, int64) only when there is
+// nothing else. Grouped by unit, in the order named, so that a reference shares a plot
+// with what measures it (plan.theta beside angle.theta); without the graph's outputs (a
+// log viewed alone) a port is its own group. At most three plots of at most eight signals,
+// whole ports while they fit.
+function firstPlots(info) {
+  const cols = new Set(info.columns || []), port = (c) => c.replace(/\[\d+\]$/, '');
+  const outs = new Map();
+  for (const b of info.blocks || []) for (const o of b.outputs || []) outs.set(`${b.name}.${o.name}`, o);
+  const named = [...(info.log_signals || []), ...(info.roles || []).flatMap((r) => r.columns || [])].filter((c) => cols.has(c));
+  const pool = [...new Set(named.length ? named : info.columns || [])];
+  const real = (c) => { const o = outs.get(port(c)); return !o || o.type.startsWith('double'); };
+  const use = pool.some(real) ? pool.filter(real) : pool;
+  const groups = new Map();
+  for (const c of use) {
+    const o = outs.get(port(c)), key = o ? `unit ${o.unit}` : `port ${port(c)}`;
+    if (!groups.has(key)) groups.set(key, []);
+    groups.get(key).push(c);
+  }
+  return [...groups.values()].slice(0, 3).map((g) => {
+    const ports = [];
+    for (const c of g) {
+      if (!ports.length || port(ports[ports.length - 1][0]) !== port(c)) ports.push([]);
+      ports[ports.length - 1].push(c);
+    }
+    const signals = [];
+    for (const p of ports) if (signals.length + p.length <= 8) signals.push(...p);
+    return signals.length ? signals : g.slice(0, 8);
+  });
 }
 
 // ---- plots -----------------------------------------------------------------------
