@@ -517,11 +517,13 @@ function buildParams(blocks, control) {
   $('control-note').textContent = control ? '' : pneuma.info.mode === 'view' ? '(a recorded log: read only)'
     : '(read only: start the run with --live-control to change them)';
   $('params').replaceChildren(...blocks.filter((b) => b.params.length).map((b) => {
-    const rows = b.params.map((p) => {
+    const rows = b.params.flatMap((p) => {  // the range and the doc on a line below: a narrow column holds them
       const input = el('input', { value: p.value, placeholder: p.default, disabled: !control });
       input.dataset.block = b.name; input.dataset.param = p.name; input.dataset.value = p.value;
-      return el('tr', {}, el('td', {}, p.name), el('td', {}, input), el('td', { className: 'unit' }, p.unit),
-        el('td', { className: 'range' }, p.range), el('td', { className: 'doc' }, p.doc));
+      const about = el('td', { className: 'doc', colSpan: 3 }, p.doc);
+      if (p.range) about.prepend(el('span', { className: 'range' }, p.range), ' ');
+      return [el('tr', { className: 'param' }, el('td', {}, p.name), el('td', {}, input), el('td', { className: 'unit' }, p.unit)),
+        el('tr', { className: 'about' }, about)];
     });
     const apply = el('button', { disabled: !control }, 'set');
     apply.dataset.block = b.name;
