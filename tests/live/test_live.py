@@ -1,8 +1,13 @@
 """The live page in a real browser (Debian's chromium, headless, over the DevTools pipe):
 token and Origin checks, a plotted value against the log at the same tick, a parameter set
 from the page (in effect within two ticks, in the events log and in the logged signal), a
-swap from the page, the read-only run, and `pneuma view` of the log. Screenshots go to
---out. Exit 77 (ctest: skipped) when no browser is installed."""
+swap from the page, the read-only run, and `pneuma view` of the log. On the test graph and
+on the wrist's closed loop (configs/control/wrist_hammerstein.yaml), at a wide, the usual
+and a narrow viewport: the page's columns do not overlap, the graph's drawing lies inside
+its column, its boxes do not overlap, no wire runs through a box other than its two ends,
+and the first plot opens on signals the run logs (on the wrist more than the planned
+angles, and one of them moves). Screenshots go to --out. Exit 77 (ctest: skipped) when no
+browser is installed."""
 
 import argparse
 import csv
@@ -21,6 +26,9 @@ import cdp  # noqa: E402
 
 FAILS = []
 TICK_S = 0.01  # live_demo.yaml
+HERE = os.path.dirname(os.path.abspath(__file__))
+WRIST = os.path.join(HERE, "..", "..", "configs", "control", "wrist_hammerstein.yaml")
+VIEWPORTS = ((1920, 1080), (1400, 1000), (760, 1000))  # the last one narrower than the page's three columns
 
 
 def check(cond, what):
@@ -156,6 +164,127 @@ def read_log(path):
     return {round(float(r["t"]) / TICK_S): r for r in rows}  # by tick
 
 
+# The page's geometry in CSS pixels of the viewport: its three columns, the graph's column,
+# the drawing's box, every node box (an SVG rect outside <defs>) and every wire (an SVG path
+# outside <defs>) sampled every 2 px along its length with getPointAtLength.
+GEOMETRY = """(() => {
+  const box = (e) => { const b = e.getBoundingClientRect(); return [b.left, b.top, b.right, b.bottom]; };
+  const columns = [...document.querySelectorAll('main > section')].map((s) => ({
+    name: s.id || s.querySelector('h2').firstChild.textContent.trim(), box: box(s),
+    scroll_width: s.scrollWidth, client_width: s.clientWidth }));
+  const graph = document.getElementById('graph'), svg = graph.querySelector('svg');
+  const out = { columns, page: [document.documentElement.scrollWidth, document.documentElement.clientWidth] };
+  if (!svg) return out;
+  const column = graph.closest('section');
+  out.column = { box: box(column), scroll_width: column.scrollWidth, client_width: column.clientWidth };
+  out.svg = box(svg);
+  const outside = (e) => !e.closest('defs');
+  out.nodes = [...svg.querySelectorAll('rect')].filter(outside).map((r) => ({
+    name: (r.closest('[data-block]') && r.closest('[data-block]').dataset.block) ||
+          (r.nextElementSibling ? r.nextElementSibling.textContent : '?'), box: box(r) }));
+  out.wires = [...svg.querySelectorAll('path')].filter(outside).map((p) => {
+    const n = p.getTotalLength(), m = p.getScreenCTM(), steps = Math.max(2, Math.ceil(n / 2)), pts = [];
+    for (let i = 0; i <= steps; ++i) {
+      const q = p.getPointAtLength(n * i / steps), s = new DOMPoint(q.x, q.y).matrixTransform(m);
+      pts.push([s.x, s.y]);
+    }
+    const t = p.querySelector('title');
+    return { name: t ? t.textContent : p.getAttribute('d').slice(0, 40), pts };
+  });
+  return out;
+})()"""
+
+
+def overlap(a, b, tol=0.5):
+    return min(a[2], b[2]) - max(a[0], b[0]) > tol and min(a[3], b[3]) - max(a[1], b[1]) > tol
+
+
+def inside(a, outer, tol=1.0):
+    return a[0] >= outer[0] - tol and a[1] >= outer[1] - tol and a[2] <= outer[2] + tol and a[3] <= outer[3] + tol
+
+
+def distance(p, b):
+    dx = max(b[0] - p[0], 0, p[0] - b[2])
+    dy = max(b[1] - p[1], 0, p[1] - b[3])
+    return (dx * dx + dy * dy) ** 0.5
+
+
+def wait_check(page, expression, what, timeout=60):
+    """Waits for the expression (a generous timeout, never a duration asserted); a check."""
+    try:
+        v = page.wait(expression, timeout=timeout)
+    except cdp.CdpError:
+        v = None
+    check(bool(v), what)
+    return v
+
+
+def drawn(page):
+    """After the page has drawn its graph and its first plot: two animation frames later."""
+    page.wait("document.querySelector('#graph svg') && pneuma.panels.length > 0", timeout=60)
+    page.eval("new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => done(true))))")
+
+
+def check_layout(page, what, shot=None):
+    """The page's geometry at each viewport size (a screenshot at each when `shot` names one)."""
+    for width, height in VIEWPORTS:
+        page.viewport(width, height)
+        page.wait(f"window.innerWidth === {width}", timeout=30)
+        drawn(page)
+        try:  # the charts take the new width a frame or more later
+            page.wait("[...document.querySelectorAll('main > section')].every((s) => s.scrollWidth <= s.clientWidth + 1)",
+                      timeout=20)
+        except cdp.CdpError:
+            pass  # measured and reported below
+        g = page.eval(GEOMETRY)
+        at = f"{what} at {width}x{height}"
+        cols = g["columns"]
+        clash = [(a["name"], b["name"]) for i, a in enumerate(cols) for b in cols[i + 1:] if overlap(a["box"], b["box"])]
+        check(len(cols) == 3 and not clash, f"{at}: the page's {len(cols)} columns do not overlap {clash or ''}")
+        wide = [(c["name"], c["scroll_width"], c["client_width"]) for c in cols if c["scroll_width"] > c["client_width"] + 1]
+        check(not wide, f"{at}: no column is wider inside than its box (scroll width, width: {wide or 'none'})")
+        if "svg" not in g:
+            check(False, f"{at}: the graph is drawn")
+            continue
+        col = g["column"]["box"]
+        check(inside(g["svg"], col), f"{at}: the graph's drawing {fmt(g['svg'])} lies inside its column {fmt(col)}")
+        out = [n["name"] for n in g["nodes"] if not inside(n["box"], col)]
+        out += [w["name"] for w in g["wires"] if any(distance(p, col) > 1 for p in w["pts"])]
+        check(not out, f"{at}: every box and wire inside the graph's column {out[:6] or ''}")
+        nodes = g["nodes"]
+        pairs = [(a["name"], b["name"]) for i, a in enumerate(nodes) for b in nodes[i + 1:] if overlap(a["box"], b["box"])]
+        check(len(nodes) > 0 and not pairs, f"{at}: no two of the {len(nodes)} node boxes overlap {pairs[:6] or ''}")
+        through = []
+        for w in g["wires"]:
+            ends = {i for i, n in enumerate(nodes) if distance(w["pts"][0], n["box"]) <= 3 or distance(w["pts"][-1], n["box"]) <= 3}
+            for i, n in enumerate(nodes):
+                b = n["box"]
+                inner = (b[0] + 1, b[1] + 1, b[2] - 1, b[3] - 1)
+                if i not in ends and any(inner[0] < x < inner[2] and inner[1] < y < inner[3] for x, y in w["pts"]):
+                    through.append(f"{w['name']} through {n['name']}")
+        check(len(g["wires"]) > 0 and not through,
+              f"{at}: none of the {len(g['wires'])} wires passes through a box other than its ends {through[:6] or ''}")
+        if shot:
+            page.screenshot(os.path.join(os.path.dirname(shot), f"{os.path.basename(shot)}_{width}x{height}.png"))
+    page.viewport(1400, 1000)
+
+
+def fmt(b):
+    return "(" + ", ".join(f"{v:.0f}" for v in b) + ")"
+
+
+def log_columns(path):
+    with open(path, newline="") as f:
+        return [c for c in next(csv.reader(f)) if c != "t"]
+
+
+def check_first_plot(page, what, logged):
+    """The first plot's signals: columns the run logs."""
+    first = page.wait("pneuma.panels.length && pneuma.panels[0].signals.length && pneuma.panels[0].signals", timeout=60)
+    check(set(first) <= set(logged), f"{what}: the first plot's signals {first} are columns of the run's log")
+    return first
+
+
 def security(url):
     u = urllib.parse.urlsplit(url)
     token = urllib.parse.parse_qs(u.query)["token"][0]
@@ -185,6 +314,8 @@ def live_run(args, browser):
           f"a set nested 15 000 levels deep is refused, and the run goes on ({deep})")
     page = browser.new_page(url)
     page.wait("pneuma.info && pneuma.last('wave.y')")
+    first = page.eval("pneuma.panels[0].signals")
+    check_layout(page, "live run", os.path.join(args.out, "live_layout"))
     # a client that never reads loses frames, counted, and the page goes on
     signals = page.eval("pneuma.info.columns.slice(0, 32)")
     slow = slow_client(urllib.parse.urlsplit(url).netloc, token, signals)
@@ -200,7 +331,7 @@ def live_run(args, browser):
     check(refused == "refused", f"in the browser, a WebSocket without the token is refused ({refused})")
     # a second panel plotting amp.y, picked from its menu
     page.eval("""document.getElementById('addpanel').click();
-        const sel = document.querySelectorAll('.panel select')[1]; sel.value = 'amp.y';
+        const sel = [...document.querySelectorAll('.panel select')].pop(); sel.value = 'amp.y';
         sel.dispatchEvent(new Event('change'));""")
     page.wait("pneuma.last('amp.y')")
     # set amp.k from its parameter field
@@ -230,6 +361,8 @@ def live_run(args, browser):
     # a run without --live-control: the page watches only
     code, err = stop(p)
     check(code == 1 and "stopped by SIGINT" in err, "the run stopped by SIGINT, log flushed")
+    logged = log_columns(log)
+    check(first and set(first) <= set(logged), f"live run: the first plot's signals {first} are columns of the run's log")
     rows = read_log(log)
     for name, key in (("wave.y", "wave"), ("amp.y", "amp")):
         pt = shown[key]
@@ -274,8 +407,11 @@ def view(args, browser, log, shown):
         p, url = start(args, "view", path, "--graph", args.graph)
         page = browser.new_page(url)
         page.wait("pneuma.info && pneuma.info.mode === 'view'")
+        check_first_plot(page, what, log_columns(log))
+        if path == log:
+            check_layout(page, what)
         page.eval("""document.getElementById('addpanel').click();
-            const sel = document.querySelectorAll('.panel select')[1]; sel.value = 'amp.y';
+            const sel = [...document.querySelectorAll('.panel select')].pop(); sel.value = 'amp.y';
             sel.dispatchEvent(new Event('change'));""")
         last = read_log(log)
         n_last = max(last)
@@ -290,6 +426,36 @@ def view(args, browser, log, shown):
         p.send_signal(signal.SIGTERM)
         p.wait(timeout=30)
         check(p.returncode == 0, f"{what} ends cleanly on SIGTERM")
+
+
+def wrist(args, browser):
+    """The wrist's closed loop: its drawing, and a first plot of the signals its log section names."""
+    log = os.path.join(args.out, "wrist.csv")
+    for f in (log, log[:-4] + ".events.csv"):
+        if os.path.exists(f):
+            os.remove(f)
+    p, url = start(args, "run", WRIST, "--pace", "--live", "--log", log, "--duration", "600s", "--quiet")
+    page = browser.new_page(url)
+    page.wait("pneuma.info", timeout=60)
+    drawn(page)
+    first = page.eval("pneuma.panels[0].signals")
+    check(first != ["plan.theta[0]"] and any(not n.startswith("plan.") for n in first),
+          f"wrist: the first plot is more than the planned angles ({first})")
+    wait_check(page, "pneuma.panels[0].signals.some((n) => { const s = pneuma.series.get(n) || []; "
+               "return s.length > 1 && s.some((q) => q.y !== s[0].y); })",
+               "wrist: a signal of the first plot moves (it is not a flat line)")
+    check_layout(page, "wrist, live run", os.path.join(args.out, "wrist_layout"))
+    stop(p)
+    logged = log_columns(log)
+    check(set(first) <= set(logged), f"wrist: the first plot's signals {first} are columns of the run's log")
+    p, url = start(args, "view", log, "--graph", WRIST)
+    page = browser.new_page(url)
+    page.wait("pneuma.info && pneuma.info.mode === 'view'", timeout=60)
+    check_first_plot(page, "wrist, view", logged)
+    check_layout(page, "wrist, view")
+    page.screenshot(os.path.join(args.out, "wrist_view_page.png"))
+    p.send_signal(signal.SIGTERM)
+    p.wait(timeout=30)
 
 
 def main():
@@ -307,6 +473,7 @@ def main():
         log, shown = live_run(args, browser)
         read_only(args, browser)
         view(args, browser, log, shown)
+        wrist(args, browser)
     finally:
         browser.close()
     print(f"screenshots in {args.out}")

@@ -166,6 +166,11 @@ class Page:
                 raise CdpError(f"timed out after {timeout} s waiting for: {expression}")
             time.sleep(poll)
 
+    def viewport(self, width, height):
+        """The page's viewport in CSS pixels (the page lays itself out again)."""
+        self.call("Emulation.setDeviceMetricsOverride",
+                  {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False})
+
     def screenshot(self, path):
         data = self.call("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True})["data"]
         with open(path, "wb") as f:
