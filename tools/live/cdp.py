@@ -115,8 +115,7 @@ class Browser:
         p = Page(self, s)
         p.call("Page.enable")
         p.call("Runtime.enable")
-        p.call("Emulation.setDeviceMetricsOverride",
-               {"width": self.width, "height": self.height, "deviceScaleFactor": 1, "mobile": False})
+        p.viewport(self.width, self.height)
         if url != "about:blank":
             p.goto(url)
         return p
@@ -168,10 +167,25 @@ class Page:
 
     def viewport(self, width, height):
         """The page's viewport in CSS pixels (the page lays itself out again)."""
+        self.size = (width, height)
         self.call("Emulation.setDeviceMetricsOverride",
                   {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False})
 
     def screenshot(self, path):
-        data = self.call("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True})["data"]
+        """The whole page at the viewport's width: the viewport made as tall as the page for
+        the picture (no scroll bar, so the layout is the viewport width's), then put back."""
+        width, height = self.size
+        full = height
+        for _ in range(3):  # the page's height at the new size may differ
+            page = min(self.eval("Math.ceil(document.documentElement.scrollHeight)"), 16000)  # a GPU texture's bound
+            if page <= full:
+                break
+            full = page
+            self.call("Emulation.setDeviceMetricsOverride",
+                      {"width": width, "height": full, "deviceScaleFactor": 1, "mobile": False})
+            self.eval("new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => done(true))))")
+        data = self.call("Page.captureScreenshot", {"format": "png"})["data"]
         with open(path, "wb") as f:
             f.write(base64.b64decode(data))
+        if full != height:
+            self.viewport(width, height)
