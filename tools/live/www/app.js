@@ -1,5 +1,6 @@
 // The live page: Chart.js (Debian's libjs-chart.js) draws every plot and histogram; this
-// file only moves data between the WebSocket and the charts, and builds the forms.
+// file moves data between the WebSocket and the charts, builds the forms, and lays out and
+// draws the graph (an SVG, below: no other library).
 'use strict';
 const token = new URLSearchParams(location.search).get('token') || '';
 const $ = (id) => document.getElementById(id);
