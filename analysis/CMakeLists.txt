@@ -7,3 +7,4 @@ add_library(pneuma_analysis STATIC src/simulate.cpp src/signal_stats.cpp src/run
   src/gnuplot.cpp)
 target_include_directories(pneuma_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pneuma_analysis PUBLIC pneuma_runtime Threads::Threads)
+add_subdirectory(freqresp)
