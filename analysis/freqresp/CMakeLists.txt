@@ -9,3 +9,4 @@ add_library(pneuma_freqresp STATIC
   src/periodic.cpp src/sine_correlation.cpp src/loop_break.cpp src/margins.cpp src/report.cpp)
 target_include_directories(pneuma_freqresp PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(pneuma_freqresp PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+pneuma_plugin_visibility(pneuma_freqresp)  # linked into the excitation plugin too

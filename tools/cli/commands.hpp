@@ -21,6 +21,7 @@ int cmd_reproduce(const Args& args);  ///< tools/reproduce
 int cmd_identify(const Args& args);   ///< identification/
 int cmd_test(const Args& args);       ///< tools/graphtest
 int cmd_sweep(const Args& args);      ///< tools/sweep
+int cmd_freqresp(const Args& args);   ///< analysis/freqresp_graph.hpp
 int cmd_view(const Args& args);       ///< tools/live
 int cmd_log(const Args& args);        ///< cmd_log.cpp
 

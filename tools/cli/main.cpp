@@ -23,6 +23,7 @@ const char* kUsage =
 #endif
     "  log convert|recover|info|graph   a run's log: CSV <-> MCAP, a cut recording, what it holds\n"
     "  sweep GRAPH    run a grid of overrides in parallel: a table of metrics per point and a figure\n"
+    "  freqresp GRAPH the frequency response from an injection: gain, phase, coherence, margins, Bode figure\n"
 #ifdef PNEUMA_HAVE_IDENTIFY
     "  identify       fit environment and Hammerstein models to logs (Ceres)\n"
 #endif
@@ -41,6 +42,7 @@ Command find_command(const std::string& name) {
       {"swap", cmd_swap},     {"set", cmd_set},     {"status", cmd_status}, {"new-plugin", cmd_new_plugin},
       {"test", cmd_test},
       {"sweep", cmd_sweep},
+      {"freqresp", cmd_freqresp},
       {"log", cmd_log},
 #ifdef PNEUMA_HAVE_REPRODUCE
       {"reproduce", cmd_reproduce},
