@@ -12,6 +12,7 @@
 #include "graph_fixture.hpp"
 #include "pneuma/analysis/freqresp/phase.hpp"
 #include "pneuma/analysis/freqresp_graph.hpp"
+#include "pneuma/base/json.hpp"
 
 using namespace pneuma::analysis;
 using cd = std::complex<double>;
@@ -180,4 +181,47 @@ TEST(FreqRespGraph, BadOptionsAreLocatedErrors) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("lag.nothing"), std::string::npos) << e.what();
   }
+}
+
+TEST(FreqRespCli, WritesTheBodeTableTheSummaryAndSaysTheMargins) {
+  using pneuma::testing::pneuma_cmd;
+  const auto g = graph_file("cli", "  lp1: {type: basic.lowpass, params: {tau: 50ms}, inputs: {u: fb.y}}\n"
+                                    "  lp2: {type: basic.lowpass, params: {tau: 50ms}, inputs: {u: lp1.y}}\n"
+                                    "  fb: {type: basic.gain, params: {k: -50}, inputs: {u: lp2.y}}\n");
+  const auto out = pneuma::testing::scratch_dir("freqresp_cli");
+  const auto r = pneuma_cmd("freqresp " + g + " --inject lp1.u --measure lp2.y --amplitude 0.2 --band 0.5Hz:200Hz --lines 25"
+                            " --periods 4 --start 0.5s --no-figure --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("lp1.u (fb.y + d), multisine of peak 0.2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("loop gain L: crossover "), std::string::npos) << r.out;
+  const std::string csv = pneuma::testing::file_text((out / "freqresp.csv").string());
+  EXPECT_EQ(csv.rfind("f_hz,omega_rad_s,L_gain,L_gain_db,L_phase_deg,L_coherence,S_gain", 0), 0u) << csv.substr(0, 200);
+  EXPECT_NE(csv.find("lp2.y/d_phase_deg"), std::string::npos);
+  const auto j = nlohmann::json::parse(pneuma::testing::file_text((out / "freqresp.json").string()));
+  EXPECT_EQ(j["injected"], "lp1.u (fb.y + d)");
+  // what the measurement (checked against the closed form above) gives, written as it is
+  auto o = options(g, "lp1.u", {"lp2.y"});
+  o.amplitude = 0.2;
+  const auto m = measure_freqresp(o);
+  ASSERT_TRUE(m.margins && m.margins->phase_margin);
+  EXPECT_DOUBLE_EQ(j["loop_gain"]["phase_margin_deg"].get<double>(), m.margins->phase_margin->phase_margin_deg);
+  EXPECT_DOUBLE_EQ(j["loop_gain"]["crossover_hz"].get<double>(), m.margins->phase_margin->f_hz);
+  EXPECT_EQ(j["responses"].size(), 4u);
+}
+
+TEST(FreqRespCli, UsageAndGraphErrorsHaveTheirExitCodes) {
+  using pneuma::testing::pneuma_cmd;
+  const auto g = graph_file("cli_bad", "  lag: {type: basic.lowpass, params: {tau: 20ms}, inputs: {u: 0}}\n");
+  const auto out = pneuma::testing::scratch_dir("freqresp_cli_bad").string();
+  auto r = pneuma_cmd("freqresp " + g + " --inject lag.u --amplitude 1 --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("missing --band"), std::string::npos) << r.out;
+  r = pneuma_cmd("freqresp " + g + " --inject lag.u --amplitude 1 --band 1Hz:2kHz --out " + out);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("Nyquist = 500 Hz"), std::string::npos) << r.out;
+  r = pneuma_cmd("freqresp " + g + " --inject lag.x --amplitude 1 --band 1Hz:20Hz --out " + out);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("cli_bad.yaml:4:3: error: --inject 'lag.x'"), std::string::npos) << r.out;
+  r = pneuma_cmd("freqresp " + g + " --inject lag.u --amplitude 1 --band 1Hz:20Hz --out " + g);
+  EXPECT_EQ(r.code, 1) << r.out;
 }
