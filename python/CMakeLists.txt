@@ -42,7 +42,7 @@ if(NOT PNEUMA_HAVE_PYTHON)
 endif()
 
 set(PNEUMA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "the folder to put on PYTHONPATH")
-pybind11_add_module(_pneuma src/module.cpp src/graph.cpp src/sweep_bind.cpp)
+pybind11_add_module(_pneuma src/module.cpp src/graph.cpp src/sweep_bind.cpp src/freqresp_bind.cpp)
 target_link_libraries(_pneuma PRIVATE pneuma_services pneuma_analysis pneuma_record)
 if(PNEUMA_HAVE_IDENTIFY)
   target_sources(_pneuma PRIVATE src/identify_bind.cpp)

@@ -8,6 +8,8 @@
 #include "pneuma/analysis/freqresp/excitation.hpp"
 #include "pneuma/analysis/freqresp/loop_break.hpp"
 #include "pneuma/analysis/freqresp/periodic.hpp"
+#include "pneuma/analysis/freqresp/report.hpp"
+#include "pneuma/base/json.hpp"
 #include "pneuma/analysis/freqresp/sine_correlation.hpp"
 #include "pneuma/analysis/simulate.hpp"
 #include "pneuma/runtime/graph.hpp"
@@ -231,6 +233,31 @@ FreqRespResult measure_freqresp(const FreqRespOptions& o) {
     }
   }
   return r;
+}
+
+std::string freqresp_summary_json(const FreqRespOptions& o, const FreqRespResult& r) {
+  Summary loop{.title = o.graph + ": " + r.injected, .excitation = r.excitation, .margins = r.margins,
+               .bandwidth = std::nullopt, .peak = std::nullopt, .coherence_min = o.coherence_min};
+  for (const auto& c : r.curves)
+    if (c.name == "T") loop.bandwidth = c.bandwidth;
+  Json j = parse_json(summary_json(loop), {}, "the summary");
+  j["graph"] = o.graph;
+  j["injected"] = r.injected;
+  j["overrides"] = r.sets;
+  j["duration_s"] = r.duration_s;
+  Json responses = Json::array();
+  for (const auto& c : r.curves) {
+    Json x = {{"name", c.name}};
+    if (c.bandwidth) {
+      x["bandwidth_hz"] = c.bandwidth->f_hz ? Json(*c.bandwidth->f_hz) : Json();
+      if (!c.bandwidth->f_hz) x["bandwidth_note"] = c.bandwidth->note;
+      x["low_frequency_gain"] = c.bandwidth->reference_gain;
+    }
+    if (c.peak && c.peak->f_hz) x["peak"] = {{"f_hz", *c.peak->f_hz}, {"gain_db", c.peak->gain_db}};
+    responses.push_back(std::move(x));
+  }
+  j["responses"] = std::move(responses);
+  return j.dump(2) + "\n";
 }
 
 }  // namespace pneuma::analysis

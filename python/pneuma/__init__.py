@@ -135,4 +135,21 @@ def identify(model=None, files=(), job=None, columns=None, out=None, plots=False
                              {k: _value_text(v) for k, v in (init or {}).items()})
 
 
+def freqresp(path, inject, amplitude, band, measure=(), excitation="multisine", lines=30, periods=8, start="2s",
+             coherence=0.9, set=None, plugin_paths=()):
+    """The frequency response of a graph from an injection at an input (as `pneuma
+    freqresp`): BLOCK.INPUT reads what it read + d, d of peak `amplitude` over `band` =
+    (f_min, f_max) in Hz. Returns (curves, summary): curves {name: {f_hz, h, gain,
+    phase_deg, coherence}} as numpy arrays, "L", "S", "T" where the injection breaks a loop
+    and "SIGNAL/d" per measured signal; summary the dict of freqresp.json (crossover,
+    margins, bandwidth, the excitation, the overrides that placed the injection)."""
+    import json
+    f_min, f_max = band
+    curves, summary = _pneuma._freqresp(_os.fspath(path), inject, float(amplitude), float(f_min), float(f_max),
+                                        list(measure), excitation, int(lines), int(periods),
+                                        start if isinstance(start, str) else repr(float(start)), float(coherence),
+                                        _sets(set), [_os.fspath(p) for p in plugin_paths])
+    return curves, json.loads(summary)
+
+
 from .sweep import run_point, sweep  # noqa: E402

@@ -28,6 +28,7 @@ std::vector<std::string> with_defaults(std::vector<std::string> paths);
 void bind_errors(py::module_& m);
 void bind_graph(py::module_& m);
 void bind_sweep(py::module_& m);
+void bind_freqresp(py::module_& m);
 void bind_identify(py::module_& m);
 
 }  // namespace pneuma::py_bind

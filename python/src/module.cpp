@@ -49,6 +49,7 @@ PYBIND11_MODULE(_pneuma, m) {
   pneuma::py_bind::bind_errors(m);
   pneuma::py_bind::bind_graph(m);
   pneuma::py_bind::bind_sweep(m);
+  pneuma::py_bind::bind_freqresp(m);
 #ifdef PNEUMA_HAVE_IDENTIFY
   pneuma::py_bind::bind_identify(m);
 #endif

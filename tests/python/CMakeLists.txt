@@ -3,7 +3,7 @@
 # which the Dask test also hands to its workers) and compare with build/bin/pneuma.
 # Without the module (no pybind11 or numpy at configure) or without pytest/pandas, each
 # test is registered to report itself skipped, saying why, rather than to fail.
-set(py_tests test_run test_errors test_sweep test_dask test_identify_gil test_read_log)
+set(py_tests test_run test_errors test_sweep test_dask test_identify_gil test_read_log test_freqresp)
 set(why "")
 if(NOT PNEUMA_HAVE_PYTHON)
   set(why "the pneuma Python module was not built (pybind11-dev, python3-dev or python3-numpy missing at configure)")

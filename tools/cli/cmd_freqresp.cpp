@@ -12,8 +12,8 @@
 #include "pneuma/analysis/freqresp/report.hpp"
 #include "pneuma/analysis/freqresp_graph.hpp"
 #include "pneuma/analysis/gnuplot.hpp"
+#include "pneuma/base/diagnostics.hpp"
 #include "pneuma/base/files.hpp"
-#include "pneuma/base/json.hpp"
 #include "pneuma/base/text.hpp"
 #include "pneuma/base/units.hpp"
 
@@ -124,31 +124,9 @@ int cmd_freqresp(const Args& args) {
   }
   std::vector<analysis::NamedResponse> named;
   for (const auto& c : r.curves) named.push_back({c.name, &c.response});
-  Json summary = Json::object();
   try {
     write_text_file(out + "/freqresp.csv", analysis::bode_csv(named, {.coherence_min = opt.coherence_min}), "freqresp output");
-    analysis::Summary loop{.title = opt.graph + ": " + r.injected, .excitation = r.excitation, .margins = r.margins,
-                           .bandwidth = std::nullopt, .peak = std::nullopt, .coherence_min = opt.coherence_min};
-    for (const auto& c : r.curves)
-      if (c.name == "T") loop.bandwidth = c.bandwidth;
-    summary = parse_json(analysis::summary_json(loop), {}, "the summary");
-    summary["graph"] = opt.graph;
-    summary["injected"] = r.injected;
-    summary["overrides"] = r.sets;
-    summary["duration_s"] = r.duration_s;
-    Json responses = Json::array();
-    for (const auto& c : r.curves) {
-      Json j = {{"name", c.name}};
-      if (c.bandwidth) {
-        j["bandwidth_hz"] = c.bandwidth->f_hz ? Json(*c.bandwidth->f_hz) : Json();
-        if (!c.bandwidth->f_hz) j["bandwidth_note"] = c.bandwidth->note;
-        j["low_frequency_gain"] = c.bandwidth->reference_gain;
-      }
-      if (c.peak && c.peak->f_hz) j["peak"] = {{"f_hz", *c.peak->f_hz}, {"gain_db", c.peak->gain_db}};
-      responses.push_back(std::move(j));
-    }
-    summary["responses"] = std::move(responses);
-    write_text_file(out + "/freqresp.json", summary.dump(2) + "\n", "freqresp output");
+    write_text_file(out + "/freqresp.json", analysis::freqresp_summary_json(opt, r), "freqresp output");
     if (!vm.count("no-figure")) {
       write_text_file(out + "/freqresp.gp",
                       analysis::gnuplot_script("freqresp.csv", "freqresp.png", named,

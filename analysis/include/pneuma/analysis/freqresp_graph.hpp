@@ -58,4 +58,10 @@ struct FreqRespResult {
 /// options', std::runtime_error when the run faulted before the record ended.
 FreqRespResult measure_freqresp(const FreqRespOptions& o);
 
+/// The measurement's summary as JSON text (freqresp.json, Python's pneuma.freqresp()): the
+/// excitation and its amplitude, the loop gain's crossover and margins and T's bandwidth
+/// (report.hpp's summary), the graph, the injection and its overrides, each curve's
+/// bandwidth and peak.
+std::string freqresp_summary_json(const FreqRespOptions& o, const FreqRespResult& r);
+
 }  // namespace pneuma::analysis
