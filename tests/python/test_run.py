@@ -119,12 +119,37 @@ def test_two_graphs_first_runs_from_two_threads_in_a_fresh_process():
 
 
 LONG_RUN = """
-import sys
+import os, signal, sys, threading, time
 import pneuma
 g = pneuma.load(sys.argv[1], set={"log.period": "10s"})
-print("running", flush=True)
+main = threading.main_thread().ident
+
+
+def long_run():
+    return g.run(duration="10000000s", signals=["amp.y"])  # hours of simulation
+
+
+def in_long_run():
+    frame = sys._current_frames().get(main)
+    while frame is not None and frame.f_code.co_name != "long_run":
+        frame = frame.f_back
+    return frame is not None
+
+
+def ctrl_c_once_running():
+    # SIGINT once the main thread is inside g.run() (in long_run, twice 50 ms apart)
+    while True:
+        if in_long_run():
+            time.sleep(0.05)
+            if in_long_run():
+                os.kill(os.getpid(), signal.SIGINT)
+                return
+        time.sleep(0.001)
+
+
+threading.Thread(target=ctrl_c_once_running, daemon=True).start()
 try:
-    g.run(duration="10000000s", signals=["amp.y"])  # hours of simulation
+    long_run()
     print("finished", flush=True)
 except KeyboardInterrupt:
     print("interrupted", flush=True)
@@ -132,17 +157,11 @@ except KeyboardInterrupt:
 
 
 def test_ctrl_c_stops_a_run_in_progress():
-    import signal
     import subprocess
     import sys
-    p = subprocess.Popen([sys.executable, "-c", LONG_RUN, src("configs", "examples", "demo.yaml")],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        assert p.stdout.readline().strip() == "running"
-        p.send_signal(signal.SIGINT)
-        out, err = p.communicate(timeout=120)  # the run itself would take hours
+        p = subprocess.run([sys.executable, "-c", LONG_RUN, src("configs", "examples", "demo.yaml")],
+                           capture_output=True, text=True, timeout=120)  # the run itself would take hours
     except subprocess.TimeoutExpired:
-        p.kill()
-        p.communicate()
         raise AssertionError("Ctrl-C did not stop Graph.run() in progress")
-    assert out.strip() == "interrupted", (out, err)
+    assert p.stdout.strip() == "interrupted", (p.stdout, p.stderr)
