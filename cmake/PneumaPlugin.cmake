@@ -23,7 +23,13 @@ function(pneuma_add_plugin name)
   target_compile_options(pneuma_${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   target_compile_definitions(pneuma_${name} PRIVATE ${P_DEFINITIONS})
   target_compile_features(pneuma_${name} PRIVATE cxx_std_20)
-  target_link_options(pneuma_${name} PRIVATE -Wl,--no-undefined -Wl,-z,now)
+  # clang's sanitizer runtimes live in the executable, and a shared library leaves their
+  # symbols to the loader: --no-undefined cannot hold there (gcc links libasan.so instead).
+  set(no_undefined -Wl,--no-undefined)
+  if(PNEUMA_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(no_undefined "")
+  endif()
+  target_link_options(pneuma_${name} PRIVATE ${no_undefined} -Wl,-z,now)
   set_target_properties(pneuma_${name} PROPERTIES
     PREFIX ""
     CXX_VISIBILITY_PRESET hidden

@@ -119,8 +119,8 @@ TEST(BlockHarness, ConfigureErrorsAreTheGraphsAtTheCallingLine) {
   EXPECT_NE(unknown.find("has no parameter 'kk'; parameters: k, size"), std::string::npos) << unknown;
 
   // Out of range, a broken relation, a value in the wrong unit: the graph's words.
-  for (const auto& [key, value] :
-       std::vector<std::pair<std::string, std::string>>{{"gain", "0"}, {"lo", "2m"}, {"mid", "3s"}}) {
+  for (const auto& kv : std::vector<std::pair<std::string, std::string>>{{"gain", "0"}, {"lo", "2m"}, {"mid", "3s"}}) {
+    const std::string &key = kv.first, &value = kv.second;  // named, not bound: clang 14 captures no bindings
     const std::string e = error_of([&] { BlockHarness h("test.ordered", {{key, value}}, opts()); });
     const std::string g = graph_message("  dut: {type: test.ordered, params: {" + key + ": " + value + "}}");
     EXPECT_NE(e.find(g), std::string::npos) << e << "\nthe graph says: " << g;

@@ -16,7 +16,14 @@ namespace pneuma::testing {
 
 /// Built with AddressSanitizer (the asan preset): its shadow memory needs an address
 /// space no limit allows, and it multiplies memory use; tests skip memory bounds then.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(__SANITIZE_ADDRESS__)  // gcc's macro
+#define PNEUMA_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang's test
+#define PNEUMA_TEST_SANITIZED 1
+#endif
+#endif
+#ifdef PNEUMA_TEST_SANITIZED
 inline constexpr bool kSanitized = true;
 #else
 inline constexpr bool kSanitized = false;

@@ -9,6 +9,14 @@
 
 namespace pneuma {
 
+YNode::YNode() = default;
+YNode::YNode(Type t) : type(t) {}
+YNode::YNode(const YNode&) = default;
+YNode::YNode(YNode&&) noexcept = default;
+YNode& YNode::operator=(const YNode&) = default;
+YNode& YNode::operator=(YNode&&) noexcept = default;
+YNode::~YNode() = default;
+
 const YNode* YNode::find(std::string_view key) const {
   for (const auto& [k, v] : map)
     if (k.scalar == key) return &v;

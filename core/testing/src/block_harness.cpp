@@ -16,7 +16,7 @@ namespace pneuma {
 
 namespace {
 
-Location at(const std::source_location& w) {
+Location at(const CallSite& w) {
   return {w.file_name(), static_cast<int>(w.line()), static_cast<int>(w.column())};
 }
 

@@ -26,6 +26,17 @@ struct YNode {
   std::vector<std::pair<YNode, YNode>> map;  ///< key (scalar) and value, in file order
   Location loc;
 
+  // Declared here and defaulted in yaml_tree.cpp: a node holds pairs of nodes, and clang
+  // (with libstdc++) checks std::pair<YNode, YNode>'s constructors against YNode's special
+  // members while YNode is still incomplete when they are implicit.
+  YNode();
+  explicit YNode(Type t);
+  YNode(const YNode&);
+  YNode(YNode&&) noexcept;
+  YNode& operator=(const YNode&);
+  YNode& operator=(YNode&&) noexcept;
+  ~YNode();
+
   bool is_map() const { return type == Type::map; }
   bool is_seq() const { return type == Type::sequence; }
   bool is_scalar() const { return type == Type::scalar; }

@@ -28,11 +28,14 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
-#include <source_location>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+#include <version>
+#if defined(__cpp_lib_source_location)
+#include <source_location>
+#endif
 
 #include "pneuma/block.hpp"
 #include "pneuma/runtime/graph.hpp"
@@ -47,11 +50,31 @@ struct BlockHarnessOptions {
   std::vector<std::string> plugin_paths;
 };
 
+/// Where a call was made: std::source_location where the library has it; with clang
+/// before 15 and libstdc++ (the asan preset's clang 14), whose <source_location> needs
+/// __builtin_source_location, the same file, line and column from clang's builtins. The
+/// harness and the tests that call it are built by one compiler.
+#if defined(__cpp_lib_source_location)
+using CallSite = std::source_location;
+#else
+struct CallSite {
+  const char* file_ = "";
+  std::uint_least32_t line_ = 0, column_ = 0;
+  static constexpr CallSite current(const char* file = __builtin_FILE(), std::uint_least32_t line = __builtin_LINE(),
+                                    std::uint_least32_t column = __builtin_COLUMN()) noexcept {
+    return {file, line, column};
+  }
+  constexpr const char* file_name() const noexcept { return file_; }
+  constexpr std::uint_least32_t line() const noexcept { return line_; }
+  constexpr std::uint_least32_t column() const noexcept { return column_; }
+};
+#endif
+
 class BlockHarness {
  public:
   /// Parameter name → its value as a graph writes it ("10N/mm", "[1, 2]", "paper").
   using Params = std::map<std::string, std::string>;
-  using Where = std::source_location;
+  using Where = CallSite;
 
   using Options = BlockHarnessOptions;
 
