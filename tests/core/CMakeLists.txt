@@ -13,7 +13,7 @@ pneuma_add_test(test_core
           test_alloc.cpp test_spsc.cpp test_basic_blocks.cpp test_cli.cpp test_signals.cpp
           test_limits.cpp test_outputs.cpp test_trust.cpp test_graph_values.cpp test_command_outputs.cpp test_unit_checks.cpp
           test_block_harness.cpp test_roles.cpp test_json_limits.cpp test_csv_table.cpp test_block_reference.cpp
-          test_budgets.cpp
+          test_budgets.cpp test_control_requests.cpp
   LIBS pneuma_test_support pneuma_alloc_counter
   LABELS core)
 target_compile_definitions(test_core PRIVATE PNEUMA_TEST_PLUGIN_DIR="${TEST_PLUGIN_DIR}"

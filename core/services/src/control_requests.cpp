@@ -55,46 +55,53 @@ YNode params_of(const Json& j, const std::string& block) {
 
 }  // namespace
 
+ControlRequest parse_control_request(std::string_view line) {
+  Json req;
+  try {
+    req = parse_json(line, {.bytes = ControlServer::kMaxLine}, "the request");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; " + kExpected);
+  }
+  if (!req.is_object() || !req.contains("op") || !req["op"].is_string())
+    throw std::runtime_error(std::string("the request has no \"op\"; ") + kExpected);
+  ControlRequest out;
+  out.op = req["op"].get<std::string>();
+  if (out.op == "status") return out;
+  if (out.op != "swap" && out.op != "set") throw std::runtime_error("unknown op '" + out.op + "'; " + kExpected);
+  if (out.op == "swap") {
+    const Json& block = member(req, "block", &Json::is_string, "a block name");
+    if (block.is_null()) throw std::runtime_error("a swap names its \"block\"");
+    ControlChange ch{block.get<std::string>(), "", "", {}};
+    if (const Json& t = member(req, "type", &Json::is_string, "LIB.TYPE or \"-\""); t.is_string() && t != "-")
+      ch.type = t.get<std::string>();
+    if (const Json& l = member(req, "library", &Json::is_string, "a path"); l.is_string()) ch.library = l.get<std::string>();
+    ch.params = params_of(member(req, "params", &Json::is_object, "an object of PARAM: VALUE"), ch.block);
+    ch.params.type = YNode::Type::map;
+    out.changes.push_back(std::move(ch));
+    return out;
+  }
+  const Json& blocks = member(req, "blocks", &Json::is_object, "an object of BLOCK: {PARAM: VALUE, ...}");
+  if (blocks.empty())
+    throw std::runtime_error("a set names at least one block: {\"blocks\": {\"BLOCK\": {\"PARAM\": VALUE}}}");
+  for (const auto& [name, params] : blocks.items()) {
+    if (!params.is_object() || params.empty())
+      throw std::runtime_error("set: the parameters of '" + name + "' must be a non-empty object of PARAM: VALUE");
+    out.changes.push_back({name, "", "", params_of(params, name)});
+  }
+  return out;
+}
+
 void ControlServer::request(Client& c, const std::string& line) {
   c.state = Client::State::waiting;
   try {
-    Json req;
-    try {
-      req = parse_json(line, {.bytes = kMaxLine}, "the request");
-    } catch (const std::runtime_error& e) {
-      return reply_error(c, std::string(e.what()) + "; " + kExpected);
-    }
-    if (!req.is_object() || !req.contains("op") || !req["op"].is_string())
-      return reply_error(c, std::string("the request has no \"op\"; ") + kExpected);
-    const std::string op = req["op"].get<std::string>();
-    if (op == "status") {
+    ControlRequest req = parse_control_request(line);
+    if (req.op == "status") {
       if (in_flight_) c.wants_status = true;  // answered once the swap is through
       else reply(c, json_text(status()));
       return;
     }
-    if (op != "swap" && op != "set") return reply_error(c, "unknown op '" + op + "'; " + kExpected);
     if (in_flight_) return reply_error(c, "another swap is pending");
-    std::vector<Change> changes;
-    if (op == "swap") {
-      const Json& block = member(req, "block", &Json::is_string, "a block name");
-      if (block.is_null()) return reply_error(c, "a swap names its \"block\"");
-      Change ch{block.get<std::string>(), "", "", {}};
-      if (const Json& t = member(req, "type", &Json::is_string, "LIB.TYPE or \"-\""); t.is_string() && t != "-")
-        ch.type = t.get<std::string>();
-      if (const Json& l = member(req, "library", &Json::is_string, "a path"); l.is_string()) ch.library = l.get<std::string>();
-      ch.params = params_of(member(req, "params", &Json::is_object, "an object of PARAM: VALUE"), ch.block);
-      ch.params.type = YNode::Type::map;
-      changes.push_back(std::move(ch));
-    } else {
-      const Json& blocks = member(req, "blocks", &Json::is_object, "an object of BLOCK: {PARAM: VALUE, ...}");
-      if (blocks.empty()) return reply_error(c, "a set names at least one block: {\"blocks\": {\"BLOCK\": {\"PARAM\": VALUE}}}");
-      for (const auto& [name, params] : blocks.items()) {
-        if (!params.is_object() || params.empty())
-          return reply_error(c, "set: the parameters of '" + name + "' must be a non-empty object of PARAM: VALUE");
-        changes.push_back({name, "", "", params_of(params, name)});
-      }
-    }
-    start_swaps(c, op == "set" ? "set" : "swap", std::move(changes));
+    start_swaps(c, req.op == "set" ? "set" : "swap", std::move(req.changes));
   } catch (const std::exception& e) {
     reply_error(c, e.what());
   }

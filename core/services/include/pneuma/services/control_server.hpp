@@ -30,6 +30,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -41,6 +42,26 @@
 #include "pneuma/spsc_queue.hpp"
 
 namespace pneuma {
+
+/// One change of a request: a block, its new type ("" = the same), a library to load it
+/// from ("" = the graph's) and the parameters given (a map, possibly empty).
+struct ControlChange {
+  std::string block, type, library;
+  YNode params;
+};
+
+/// A request line as the server reads it before it acts: "status" (no changes), "swap" (one
+/// change) or "set" (one or more, in the order given).
+struct ControlRequest {
+  std::string op;
+  std::vector<ControlChange> changes;
+};
+
+/// Reads and checks a request line field by field (the JSON within the server's limits,
+/// "op", the fields of its op and their types, no null parameter). Throws
+/// std::runtime_error with the answer's error text: what is wrong and what is expected.
+/// Whether the blocks, types and values are right is for the graph (prepare_swap).
+ControlRequest parse_control_request(std::string_view line);
 
 class ControlServer final : public RunService {
  public:
@@ -102,10 +123,7 @@ class ControlServer final : public RunService {
   void reply(Client& c, const std::string& text);
   void reply_error(Client& c, const std::string& why);
   void request(Client& c, const std::string& line);
-  struct Change {
-    std::string block, type, library;
-    YNode params;
-  };
+  using Change = ControlChange;
   void start_swaps(Client& c, const char* kind, std::vector<Change> changes);
   void poll_swap(bool stopping);
   void commit(Batch& b) noexcept;
