@@ -157,7 +157,8 @@ void read_job_file(const std::string& path, Job& job) {
     fn(job.ham.control);
   };
   if (d.empty() && !root.is_map()) rd.fail(root, "the job file must be a mapping of key: value, not " + std::string(root.type_name()));
-  for (const auto& [key, v] : root.map) {
+  for (const auto& entry : root.map) {
+    const YNode &key = entry.first, &v = entry.second;  // named, not bound: clang 14 captures no bindings
     const std::string& k = key.scalar;
     if (k == "model") assign(rd.text(v, k, {"linear", "cubic", "hammerstein"}), [&](const std::string& s) { job.model = s; });
     else if (k == "files") {
