@@ -17,6 +17,7 @@ set(PNEUMA_PLUGIN_DIR ${PROJECT_BINARY_DIR}/plugins)
 option(PNEUMA_BUILD_TESTS "Build the tests" ON)
 option(PNEUMA_BUILD_BENCH "Build the benchmarks" ON)
 option(PNEUMA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PNEUMA_FUZZ "libFuzzer targets over pneuma's own code, compiled with -fsanitize=fuzzer-no-link (clang, PNEUMA_SANITIZE: the asan preset)" OFF)
 
 if(PNEUMA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -30,6 +31,7 @@ find_package(nlohmann_json 3.10 REQUIRED)  # Debian: nlohmann-json3-dev
 find_package(Threads REQUIRED)
 
 include(cmake/Pneuma.cmake)
+pneuma_fuzz_instrument()  # before any target: with PNEUMA_FUZZ, all of them carry libFuzzer's coverage
 include(cmake/PneumaOptions.cmake)
 pneuma_optional(IDENTIFY "pneuma identify: fitting models to logs (Ceres)" "libceres-dev")
 pneuma_optional(PYTHON "the pneuma Python module" "python3-dev pybind11-dev python3-numpy")

@@ -1,3 +1,5 @@
+# pneuma_fuzz: every fuzz target (pneuma_add_fuzzer adds itself), empty when there is none
+add_custom_target(pneuma_fuzz)
 add_subdirectory(support)
 file(GLOB test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 list(SORT test_lists)
