@@ -133,6 +133,12 @@ TEST(Units, RefusalsNameTheUnitGivenAndTheOneExpected) {
   std::string many = "1m";
   for (int k = 0; k < 200; ++k) many += "*m";
   EXPECT_NE(refusal(many, "m").find("too large a power"), std::string::npos);
+  // a dimensionless quotient has no exponent to bound it: its power of ten and its factor are
+  std::string tens = "Ym/m";
+  for (int k = 0; k < 8; ++k) tens = "(" + tens + ")^9";
+  EXPECT_NE(refusal("1" + tens + "*" + tens + "*" + tens, "1").find("too large a power"), std::string::npos);
+  EXPECT_NE(refusal("1(((psi/Pa)^9)^9)^9", "1").find("too large a power"), std::string::npos);
+  EXPECT_NE(refusal("1(((Pa/psi)^9)^9)^9", "1").find("too large a power"), std::string::npos);
   EXPECT_NE(refusal("1mmin", "s").find("unknown unit 'mmin'"), std::string::npos);  // min takes no prefix
   EXPECT_NE(refusal("1N m", "N*m").find("unexpected 'm'"), std::string::npos);
   std::string why;

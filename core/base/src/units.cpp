@@ -109,8 +109,13 @@ constexpr Named kNames[] = {
 };
 
 constexpr int kMaxExponent = 60;  // far beyond any physical unit, well inside int8_t
+// The power of ten and the factor are bounded too: a dimensionless quotient ("Ym/m",
+// "psi/Pa") raised to powers of powers has no dimension to bound it, and its power of ten
+// would pass int (nine nested ^9 of "Ym/m" is 24·9^8) long before any check of the result.
+constexpr int kMaxPow10 = 400;  // beyond any double (1e308) on both sides
 
-// a·b^sign; false (a unchanged) when an exponent would pass kMaxExponent
+// a·b^sign; false (a unchanged) when an exponent, the power of ten or the factor would
+// leave its bounds
 bool times(Unit& a, const Unit& b, int sign) {
   Dimension d;
   for (std::size_t k = 0; k < d.e.size(); ++k) {
@@ -118,9 +123,12 @@ bool times(Unit& a, const Unit& b, int sign) {
     if (e > kMaxExponent || e < -kMaxExponent) return false;
     d.e[k] = static_cast<std::int8_t>(e);
   }
+  const int p = a.pow10 + sign * b.pow10;  // both within ±kMaxPow10: no overflow
+  const double f = sign > 0 ? a.factor * b.factor : a.factor / b.factor;
+  if (p > kMaxPow10 || p < -kMaxPow10 || !std::isfinite(f) || f == 0.0) return false;
   a.dim = d;
-  a.factor = sign > 0 ? a.factor * b.factor : a.factor / b.factor;
-  a.pow10 += sign * b.pow10;
+  a.factor = f;
+  a.pow10 = p;
   return true;
 }
 
