@@ -188,6 +188,35 @@ TEST(Swap, FailedPrepareLeavesTheRunningBlock) {
   EXPECT_EQ(*static_cast<const double*>((*g->signals("s.y", why))[0].ptr), 3.0);
 }
 
+TEST(Swap, APlanNeverCommittedGivesBackTheSpareOutputsItTook) {
+  // gain -> saturation adds the output 'active': a spare boolean of the 64 the graph keeps.
+  // d -> saturation adds it too, and is then refused: a saturation reads its input within
+  // the tick, and d's source g runs after d.
+  auto g = pneuma::testing::load_yaml(R"(
+tick: 1ms
+blocks:
+  d: {type: basic.delay, inputs: {u: g.y}}
+  g: {type: basic.gain, inputs: {u: d.y}}
+)");
+  for (int i = 0; i < 3 * static_cast<int>(Graph::kSpareOther); ++i) {
+    Diagnostics d;
+    auto plan = g->prepare_swap("g", "basic.saturation", YNode{}, "", {}, d);
+    ASSERT_TRUE(plan) << "attempt " << i << ": " << d.str();
+    g->retire(std::move(plan));  // refused at the boundary, or given up on: never committed
+    EXPECT_FALSE(g->prepare_swap("d", "basic.saturation", YNode{}, "", {}, d));
+    ASSERT_NE(d.str().find("the schedule would change"), std::string::npos) << "attempt " << i << ": " << d.str();
+  }
+  Diagnostics d;
+  auto plan = g->prepare_swap("g", "basic.saturation", YNode{}, "", {}, d);
+  ASSERT_TRUE(plan) << d.str();
+  g->activate();
+  ASSERT_TRUE(g->commit_swap(*plan));
+  g->retire(std::move(plan));
+  g->tick();
+  std::string why;
+  EXPECT_TRUE(g->signals("g.active", why)) << why;
+}
+
 TEST(Swap, RefusedDuringASafetyTrip) {
   auto run = pneuma::testing::run_yaml(
       scale_graph("  trip: {type: swapver.tripper, params: {at: 5}}\nswaps:\n  - {at: 10ms, block: s, library: " + kV2 +

@@ -175,7 +175,11 @@ std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const st
   }
   // ports: every input of the new block must exist in the old one with the same type,
   // every output of the old one must exist in the new one with the same type
+  // the spare outputs this plan takes go back when it is refused (and when it is retired
+  // without a commit: retire)
+  const std::size_t spare_before[3] = {spare_next_[0], spare_next_[1], spare_next_[2]};
   auto refuse = [&](const std::string& why) {
+    for (int k = 0; k < 3; ++k) spare_next_[k] = spare_before[k];
     diags.error(where, who + " refused: " + why);
     return nullptr;
   };
@@ -252,6 +256,10 @@ std::unique_ptr<SwapPlan> Graph::prepare_swap(const std::string& block, const st
                                   std::span(static_cast<const std::byte*>(src.data), src.bytes()));
         break;
       }
+  for (int k = 0; k < 3; ++k) {
+    plan->spare_from[k] = spare_before[k];
+    plan->spare_to[k] = spare_next_[k];
+  }
   plan->from = describe(*current);
   plan->to = describe(in);
   in.block->activate();
@@ -325,6 +333,9 @@ void Graph::retire(std::unique_ptr<SwapPlan> plan) {
     plan->incoming.block.reset();  // the old instance
   } else {
     plan->incoming.block.reset();  // never ran
+    // its spare outputs are free again, unless a later plan took spare ones after them
+    for (int k = 0; k < 3; ++k)
+      if (spare_next_[k] == plan->spare_to[k]) spare_next_[k] = plan->spare_from[k];
   }
   if (plan->library) {
     const bool used = std::any_of(blocks_.begin(), blocks_.end(),

@@ -34,6 +34,10 @@ struct SwapPlan {
   std::vector<std::pair<std::span<std::byte>, std::span<const std::byte>>> copies;  ///< state entries, new ← running
   std::string from, to;                    ///< "impedance.conventional (impedance 1.0.0)"
   std::int64_t at_tick = -1;               ///< scheduled swaps
+  /// The spare arena elements its extra outputs took, [from, to) of each kind (real,
+  /// integer, boolean): given back when the plan is retired without a commit (and no plan
+  /// prepared after it took spare ones of that kind).
+  std::size_t spare_from[3] = {0, 0, 0}, spare_to[3] = {0, 0, 0};
   std::atomic<std::int64_t> committed_tick{-1};
   std::atomic<bool> refused{false};
   Location loc;
