@@ -57,53 +57,26 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     stream_.expires_after(std::chrono::seconds(10));
     http::async_read(stream_, buf_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
       if (!ec) return self->handle(self->parser_->release());
-      // a request that cannot be served gets a status line saying why, then the connection closes
-      if (ec == http::error::header_limit)
-        return self->refuse(http::status::request_header_fields_too_large,
-                            "431: the request's header is over " + std::to_string(Server::kMaxHeader) + " bytes\n");
-      if (ec == http::error::body_limit)
-        return self->refuse(http::status::payload_too_large,
-                            "413: the request's body is over " + std::to_string(Server::kMaxBody) + " bytes\n");
-      if (ec.category() == http::make_error_code(http::error::bad_target).category() &&
-          ec != http::error::end_of_stream && ec != http::error::partial_message)
-        return self->refuse(http::status::bad_request, "400: not an HTTP/1.1 request (" + ec.message() + ")\n");
+      // a request that cannot be read gets a status line saying why, then the connection closes
+      if (auto r = Server::Impl::reply_to_unreadable(ec)) {
+        ++self->srv_.refused;
+        http::request<http::string_body> none;  // HTTP/1.1, not kept alive
+        none.keep_alive(false);
+        self->respond(none, r->status, std::move(r->body), r->mime);
+      }
     });
   }
 
  private:
   void handle(http::request<http::string_body> req) {
-    const bool upgrade = websocket::is_upgrade(req);
-    std::string why;
-    const http::status st = srv_.check(req, upgrade, why);
-    if (st != http::status::ok) {
-      ++srv_.refused;
-      return respond(req, st, why + "\n", "text/plain; charset=utf-8");
-    }
-    const std::string target(req.target());
-    const std::string path = target.substr(0, target.find('?'));
-    if (upgrade) {
-      if (path != "/ws") return respond(req, http::status::not_found, "no WebSocket here\n", "text/plain");
+    auto r = srv_.reply_to(req);
+    if (r.upgrade) {
       if (srv_.clients.load() >= static_cast<std::uint64_t>(Server::kMaxClients))
         return respond(req, http::status::service_unavailable, "too many clients\n", "text/plain");
       std::make_shared<WsSession>(srv_, stream_.release_socket(), std::move(slot_))->run(std::move(req));
       return;
     }
-    if (req.method() != http::verb::get && req.method() != http::verb::head)
-      return respond(req, http::status::method_not_allowed, "GET only\n", "text/plain");
-    const auto f = srv_.files.find(path);
-    if (f == srv_.files.end()) return respond(req, http::status::not_found, "not found\n", "text/plain");
-    std::string body = f->second.body;
-    if (path == "/") {  // the page names its files with the token, which it was asked with
-      for (std::size_t at; (at = body.find("%TOKEN%")) != std::string::npos;) body.replace(at, 7, srv_.token);
-    }
-    respond(req, http::status::ok, std::move(body), f->second.mime);
-  }
-
-  void refuse(http::status st, std::string why) {
-    ++srv_.refused;
-    http::request<http::string_body> none;  // HTTP/1.1, not kept alive
-    none.keep_alive(false);
-    respond(none, st, std::move(why), "text/plain; charset=utf-8");
+    respond(req, r.status, std::move(r.body), r.mime);
   }
 
   void respond(const http::request<http::string_body>& req, http::status st, std::string body, const std::string& mime) {
@@ -211,6 +184,44 @@ http::status Server::Impl::check(const http::request<http::string_body>& req, bo
     return http::status::forbidden;
   }
   return http::status::ok;
+}
+
+Server::Impl::Reply Server::Impl::reply_to(const http::request<http::string_body>& req) {
+  const bool upgrade = websocket::is_upgrade(req);
+  std::string why;
+  const http::status st = check(req, upgrade, why);
+  if (st != http::status::ok) {
+    ++refused;
+    return {st, why + "\n"};
+  }
+  const std::string target(req.target());
+  const std::string path = target.substr(0, target.find('?'));
+  if (upgrade) {
+    if (path != "/ws") return {http::status::not_found, "no WebSocket here\n"};
+    return {http::status::switching_protocols, "", "", true};
+  }
+  if (req.method() != http::verb::get && req.method() != http::verb::head)
+    return {http::status::method_not_allowed, "GET only\n"};
+  const auto f = files.find(path);
+  if (f == files.end()) return {http::status::not_found, "not found\n"};
+  std::string body = f->second.body;
+  if (path == "/") {  // the page names its files with the token, which it was asked with
+    for (std::size_t at; (at = body.find("%TOKEN%")) != std::string::npos;) body.replace(at, 7, token);
+  }
+  return {http::status::ok, std::move(body), f->second.mime};
+}
+
+std::optional<Server::Impl::Reply> Server::Impl::reply_to_unreadable(beast::error_code ec) {
+  if (ec == http::error::header_limit)
+    return Reply{http::status::request_header_fields_too_large,
+                 "431: the request's header is over " + std::to_string(Server::kMaxHeader) + " bytes\n"};
+  if (ec == http::error::body_limit)
+    return Reply{http::status::payload_too_large,
+                 "413: the request's body is over " + std::to_string(Server::kMaxBody) + " bytes\n"};
+  if (ec.category() == http::make_error_code(http::error::bad_target).category() && ec != http::error::end_of_stream &&
+      ec != http::error::partial_message)
+    return Reply{http::status::bad_request, "400: not an HTTP/1.1 request (" + ec.message() + ")\n"};
+  return std::nullopt;  // the client went away or was too slow: nothing to answer
 }
 
 void Server::Impl::accept() {

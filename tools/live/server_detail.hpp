@@ -9,6 +9,7 @@
 #include <boost/beast/websocket.hpp>
 #include <deque>
 #include <map>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -66,6 +67,18 @@ struct Server::Impl {
 
   void accept();
   void on_frame();
+  struct Reply {
+    http::status status = http::status::ok;
+    std::string body;
+    std::string mime = "text/plain; charset=utf-8";
+    bool upgrade = false;  ///< to the WebSocket at /ws (the session makes it)
+  };
+  /// What a request read whole is answered (no I/O): a file, a refusal (counted), or the
+  /// upgrade.
+  Reply reply_to(const http::request<http::string_body>& req);
+  /// What a request the parser could not read (`ec`) is answered: 431, 413 or 400; none
+  /// when the client went away or was too slow.
+  static std::optional<Reply> reply_to_unreadable(beast::error_code ec);
   /// "" when the request may go on, else why not (with the status to answer).
   http::status check(const http::request<http::string_body>& req, bool websocket, std::string& why) const;
   /// The Host values this server answers to.
@@ -74,6 +87,17 @@ struct Server::Impl {
   /// back to `s` on this thread.
   void control(std::shared_ptr<WsSession> s, Json id, Json request);
 };
+
+/// A browser's message over the WebSocket, read and checked (no I/O): what its session does.
+struct WsMessage {
+  enum class Kind { subscribe, control, error } kind = Kind::error;
+  std::vector<int> cols;           ///< subscribe: the hub's columns, in the order asked
+  std::vector<std::string> names;  ///< subscribe: their names
+  Json sub;                        ///< subscribe: the page's number for it
+  Json id, request;                ///< control: the page's id; set or swap with only the control socket's keys
+  std::string error;               ///< error: why (answered {"type": "error", "error"})
+};
+WsMessage parse_ws_message(const std::string& text, const std::vector<std::string>& columns);
 
 class WsSession : public std::enable_shared_from_this<WsSession> {
  public:

@@ -53,9 +53,12 @@ void WsSession::answered(std::shared_ptr<const std::string> text) {
   read_more();
 }
 
-void WsSession::on_message(const std::string& text) {
-  auto error = [this](const std::string& why) {
-    send(std::make_shared<const std::string>(json_text(Json{{"type", "error"}, {"error", why}})), true);
+WsMessage parse_ws_message(const std::string& text, const std::vector<std::string>& columns) {
+  WsMessage out;
+  auto error = [&](std::string why) {
+    out.kind = WsMessage::Kind::error;
+    out.error = std::move(why);
+    return out;
   };
   Json m;
   try {
@@ -63,48 +66,58 @@ void WsSession::on_message(const std::string& text) {
   } catch (const std::runtime_error& e) {
     return error(std::string(e.what()) + "; a message is a JSON object with \"op\"");
   }
-  if (!m.is_object() || !m.contains("op") || !m["op"].is_string())
-    return error("a message is a JSON object with \"op\"");
+  if (!m.is_object() || !m.contains("op") || !m["op"].is_string()) return error("a message is a JSON object with \"op\"");
   const std::string op = m["op"];
   if (op == "subscribe") {
     if (!m.contains("signals") || !m["signals"].is_array()) return error("subscribe: \"signals\" is an array of names");
     if (m["signals"].size() > Server::kMaxSignals)
       return error("subscribe: at most " + std::to_string(Server::kMaxSignals) + " signals");
-    std::vector<int> cols;
-    std::vector<std::string> names;
-    const auto& all = srv_.hub.columns();
-    for (const auto& s : m["signals"]) {
-      const std::string name = s.is_string() ? s.get<std::string>() : s.dump();
-      const auto it = std::find(all.begin(), all.end(), name);
-      if (it == all.end()) return error("subscribe: no signal '" + name + "'");
-      cols.push_back(static_cast<int>(it - all.begin()));
-      names.push_back(name);
+    for (const auto& sig : m["signals"]) {
+      const std::string name = sig.is_string() ? sig.get<std::string>() : sig.dump();
+      const auto it = std::find(columns.begin(), columns.end(), name);
+      if (it == columns.end()) return error("subscribe: no signal '" + name + "'");
+      out.cols.push_back(static_cast<int>(it - columns.begin()));
+      out.names.push_back(name);
     }
-    cols_ = std::move(cols);
-    names_ = std::move(names);
-    subscription_ = m.contains("sub") ? m["sub"] : Json();
+    out.kind = WsMessage::Kind::subscribe;
+    out.sub = m.contains("sub") ? m["sub"] : Json();
+    return out;
+  }
+  if (op == "set" || op == "swap") {
+    out.kind = WsMessage::Kind::control;
+    out.id = m.contains("id") ? m["id"] : Json();
+    out.request = {{"op", op}};  // only the keys the control socket takes
+    for (const char* k : {"blocks", "block", "type", "params", "library"})
+      if (m.contains(k)) out.request[k] = m[k];
+    return out;
+  }
+  return error("unknown op '" + op + "'");
+}
+
+void WsSession::on_message(const std::string& text) {
+  WsMessage m = parse_ws_message(text, srv_.hub.columns());
+  if (m.kind == WsMessage::Kind::error) {
+    send(std::make_shared<const std::string>(json_text(Json{{"type", "error"}, {"error", m.error}})), true);
+    return;
+  }
+  if (m.kind == WsMessage::Kind::subscribe) {
+    cols_ = std::move(m.cols);
+    names_ = std::move(m.names);
+    subscription_ = std::move(m.sub);
     row_next_ = 0;  // the rows still in the ring come first
     return;
   }
-  if (op == "set" || op == "swap") {
-    const Json id = m.contains("id") ? m["id"] : Json();
-    auto refuse = [&](const std::string& why) {
-      send(std::make_shared<const std::string>(json_text(Json{{"type", "answer"}, {"id", id}, {"ok", false}, {"error", why}})),
-           true);
-    };
-    if (!srv_.opts.control)
-      return refuse(srv_.opts.control_socket.empty() && srv_.hub.info.value("mode", "") == "view"
-                        ? "a recorded log cannot be set or swapped"
-                        : "this run was started without --live-control: the page may watch, not set or swap");
-    if (srv_.control_busy.exchange(true)) return refuse("another page's set or swap is in progress");
-    awaiting_ = true;  // this page's next message is read once the answer has come
-    Json req = {{"op", op}};  // only the keys the control socket takes
-    for (const char* k : {"blocks", "block", "type", "params", "library"})
-      if (m.contains(k)) req[k] = m[k];
-    srv_.control(shared_from_this(), id, std::move(req));
-    return;
-  }
-  error("unknown op '" + op + "'");
+  auto refuse = [&](const std::string& why) {
+    send(std::make_shared<const std::string>(json_text(Json{{"type", "answer"}, {"id", m.id}, {"ok", false}, {"error", why}})),
+         true);
+  };
+  if (!srv_.opts.control)
+    return refuse(srv_.opts.control_socket.empty() && srv_.hub.info.value("mode", "") == "view"
+                      ? "a recorded log cannot be set or swapped"
+                      : "this run was started without --live-control: the page may watch, not set or swap");
+  if (srv_.control_busy.exchange(true)) return refuse("another page's set or swap is in progress");
+  awaiting_ = true;  // this page's next message is read once the answer has come
+  srv_.control(shared_from_this(), std::move(m.id), std::move(m.request));
 }
 
 void WsSession::frame(bool with_timing) {
