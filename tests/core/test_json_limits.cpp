@@ -46,4 +46,13 @@ TEST(JsonLimits, NotJsonSaysWhereTheParserStopped) {
                  "expected string literal");
 }
 
+TEST(JsonLimits, ANumberPastADoublesRangeIsARefusalNotALogicError) {
+  // nlohmann reports it as out_of_range (a std::exception, not a runtime_error): a reader
+  // that catches runtime_error only let it end the process
+  EXPECT_EQ(refusal(R"({"op":"set","blocks":{"amp":{"k":1e999}}})"),
+            "the request is not JSON pneuma reads: number overflow parsing '1e999'");
+  EXPECT_EQ(refusal("8888e888"), "the request is not JSON pneuma reads: number overflow parsing '8888e888'");
+  EXPECT_EQ(refusal(R"({"k": -1e999})"), "the request is not JSON pneuma reads: number overflow parsing '-1e999'");
+}
+
 }  // namespace

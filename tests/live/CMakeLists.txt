@@ -15,10 +15,10 @@ add_test(NAME live.browser
          COMMAND ${PNEUMA_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_live.py --pneuma $<TARGET_FILE:pneuma>
                  --graph ${CMAKE_CURRENT_SOURCE_DIR}/live_demo.yaml --out ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(live.browser PROPERTIES LABELS live SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
-add_test(NAME live.control_burst
-         COMMAND ${PNEUMA_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_live_control_burst.py --pneuma $<TARGET_FILE:pneuma>
-                 --graph ${CMAKE_CURRENT_SOURCE_DIR}/live_demo.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/control_burst)
-set_tests_properties(live.control_burst PROPERTIES LABELS live TIMEOUT 600)
+add_test(NAME live.control_messages
+         COMMAND ${PNEUMA_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_live_control_messages.py --pneuma $<TARGET_FILE:pneuma>
+                 --graph ${CMAKE_CURRENT_SOURCE_DIR}/live_demo.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/control_messages)
+set_tests_properties(live.control_messages PROPERTIES LABELS live TIMEOUT 600)
 add_test(NAME live.connection_flood
          COMMAND ${PNEUMA_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_live_flood.py --pneuma $<TARGET_FILE:pneuma>
                  --graph ${CMAKE_CURRENT_SOURCE_DIR}/live_demo.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/connection_flood)

@@ -36,6 +36,12 @@ Json parse_json(std::string_view text, const JsonLimits& limits, const std::stri
     std::string why = e.what();
     if (const auto colon = why.find(": "); colon != std::string::npos) why.erase(0, colon + 2);
     throw std::runtime_error(what + " is not JSON: byte " + std::to_string(e.byte) + ": " + why);
+  } catch (const Json::exception& e) {
+    // a number past a double's range ("1e999": out_of_range.406), or another of the library's
+    // refusals: never a std::logic_error out of a reader of untrusted text
+    std::string why = e.what();
+    if (const auto close = why.find("] "); close != std::string::npos) why.erase(0, close + 2);
+    throw std::runtime_error(what + " is not JSON pneuma reads: " + why);
   }
 }
 

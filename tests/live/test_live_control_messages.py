@@ -1,6 +1,7 @@
-"""Sets sent from one page in a burst, faster than the run commits them: every one is
-answered, in order, and the last one is in effect (none lost, none refused because the one
-before was still in progress). No browser needed: the WebSocket is spoken by hand."""
+"""What a page sends to set and swap. Sets in a burst, faster than the run commits them:
+every one is answered, in order, and the last one is in effect (none lost, none refused
+because the one before was still in progress). A number past a double's range: an error
+answer, and the run goes on. No browser needed: the WebSocket is spoken by hand."""
 
 import argparse
 import json
@@ -42,9 +43,25 @@ def main():
                 break
     except EOFError as e:
         closed = f"{e} after {len(answers)} answers"
+    # a number JSON's reader cannot hold: refused, the session and the run go on
+    overflow = None
+    if not closed:
+        ws_send(s, b'{"op":"set","id":"big","blocks":{"amp":{"k":1e999}}}')
+        try:
+            for m in ws_messages(s):
+                if m.get("type") in ("error", "answer"):
+                    overflow = m
+                    break
+        except EOFError as e:
+            overflow = {"closed": str(e)}
     s.close()
+    alive = p.poll() is None
     rc, err = stop(p)
     fails = [closed] if closed else []
+    if not overflow or overflow.get("type") != "error" or "number overflow parsing '1e999'" not in overflow.get("error", ""):
+        fails.append(f"a set with 1e999 was answered {overflow}")
+    if not alive:
+        fails.append("the run did not survive the set with 1e999")
     if [a.get("id") for a in answers] != list(range(SETS)):
         fails.append(f"answers to ids {[a.get('id') for a in answers]}, expected 0..{SETS - 1} in order")
     refused = [a for a in answers if not a.get("ok")]
