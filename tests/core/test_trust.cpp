@@ -1,6 +1,6 @@
 // What the framework trusts. A rebuilt library is copied where
-// no one else can plant a link (item 2); a file is inspected before any of its code can
-// run (item 7); the control socket talks only to this user and root, both ways (item 8).
+// no one else can plant a link; a file is inspected before any of its code can
+// run; the control socket talks only to this user and root, both ways.
 #include <gtest/gtest.h>
 
 #include <dlfcn.h>
@@ -35,8 +35,8 @@ std::string graph_text() {
   return "tick: 1ms\nplugin_paths: [" + kDir + "]\nblocks:\n  s: {type: basic.step}\n  c: {type: test.counted, inputs: {u: s.y}}\n";
 }
 
-// Item 2: main copied the library to TMPDIR/pneuma-PID-N-NAME, following whatever link
-// was there. Links planted at every such name must leave their target alone.
+// A copy made at TMPDIR/pneuma-PID-N-NAME would follow whatever link was there: links
+// planted at every such name must leave their target alone.
 TEST(Trust, ASwapCopyNeverFollowsAPlantedLink) {
   const fs::path tmp = scratch("plant");
   std::ofstream(tmp / "victim") << "precious\n";
@@ -78,7 +78,7 @@ TEST(Trust, ASwapFromAFileThatIsNoLibrarySaysWhatItIs) {
   }
 }
 
-// Item 7: the crafted library's constructor writes a mark when it runs.
+// The crafted library's constructor writes a mark when it runs.
 TEST(Trust, CheckNeverRunsTheCodeOfALibraryThatIsNoPlugin) {
   const fs::path d = scratch("crafted");
   const fs::path mark = d / "mark";
@@ -114,7 +114,7 @@ TEST(Trust, APluginEveryUserMayWriteIsRefused) {
   EXPECT_EQ(pneuma_cmd("check " + (d / "g.yaml").string()).code, 0);
 }
 
-// Item 8, client side: a listener of another user at the path gets no request.
+// Client side: a listener of another user at the path gets no request.
 TEST(Trust, TheClientRefusesAListenerOfAnotherUser) {
   if (::geteuid() != 0) GTEST_SKIP() << "needs root to run a listener as another user";
   const fs::path d = scratch("foreign");
@@ -151,7 +151,7 @@ TEST(Trust, TheClientRefusesAListenerOfAnotherUser) {
   waitpid(pid, nullptr, 0);
 }
 
-// Item 8, server side: a client of another user is answered with a refusal (the socket
+// Server side: a client of another user is answered with a refusal (the socket
 // is 0600; made reachable here to play a misconfigured folder).
 TEST(Trust, TheServerRefusesAClientOfAnotherUser) {
   if (::geteuid() != 0) GTEST_SKIP() << "needs root to connect as another user";

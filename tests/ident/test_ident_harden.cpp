@@ -1,4 +1,4 @@
-// Item 9 and the log readers: `pneuma identify` refuses fits that are no model
+// `pneuma identify` and the log readers: identify refuses fits that are no model
 // (exit 1, no identified.yaml), solver failures, options that would be silently ignored,
 // and files that are not CSV logs; it reads a UTF-8 byte order mark and leaves out a last
 // row that a killed run cut short, with a warning.
