@@ -158,6 +158,19 @@ def stop(p):
     return p.returncode, err
 
 
+def sigint_failure(rc, err):
+    """"" when a run stopped by stop() ended as SIGINT ends it, else what went wrong."""
+    return "" if rc == 1 and "stopped by SIGINT" in err else f"the run did not end as stopped by SIGINT ({rc}): {err[-400:]}"
+
+
+def report(fails, summary):
+    """Prints the failures and the summary line; the script's exit code."""
+    for f in fails:
+        print("FAIL:", f)
+    print(summary)
+    return 1 if fails else 0
+
+
 def read_log(path):
     with open(path, newline="") as f:
         rows = list(csv.DictReader(f))

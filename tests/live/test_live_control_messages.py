@@ -11,7 +11,7 @@ import time
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from test_live import start, stop, ws_connect, ws_messages, ws_send  # noqa: E402
+from test_live import report, sigint_failure, start, stop, ws_connect, ws_messages, ws_send  # noqa: E402
 
 SETS = 100
 
@@ -78,12 +78,8 @@ def main():
     k_end = float(last[k_col]) / float(last[u_col]) if abs(float(last[u_col])) > 1e-6 else 3 + SETS - 1
     if abs(k_end - (3 + SETS - 1)) > 1e-6:
         fails.append(f"k at the end of the run is {k_end}, expected {3 + SETS - 1}")
-    if rc != 1 or "stopped by SIGINT" not in err:
-        fails.append(f"the run did not end as stopped by SIGINT ({rc}): {err}")
-    for f in fails:
-        print("FAIL:", f)
-    print(f"{len(answers)} answers to {SETS} sets, {len(refused)} refused")
-    return 1 if fails else 0
+    fails += [f for f in [sigint_failure(rc, err)] if f]
+    return report(fails, f"{len(answers)} answers to {SETS} sets, {len(refused)} refused")
 
 
 if __name__ == "__main__":

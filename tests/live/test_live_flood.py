@@ -11,7 +11,7 @@ import sys
 import urllib.parse
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from test_live import start, stop  # noqa: E402
+from test_live import report, sigint_failure, start, stop  # noqa: E402
 
 CONNECTIONS, LIMIT = 1100, 1024
 
@@ -52,12 +52,8 @@ def main():
         fails.append(f"{busy} of the last 100 connections answered 503")
     if st.returncode != 0 or not st.stdout.startswith("ok: tick"):
         fails.append(f"pneuma status while the connections are held: {st.returncode} {st.stdout[:200]} {st.stderr[:200]}")
-    if rc != 1 or "stopped by SIGINT" not in err:
-        fails.append(f"the run did not end as stopped by SIGINT ({rc}): {err[-400:]}")
-    for f in fails:
-        print("FAIL:", f)
-    print(f"{busy} of the last 100 answered 503; status: {st.stdout.splitlines()[0] if st.stdout else st.stderr}")
-    return 1 if fails else 0
+    fails += [f for f in [sigint_failure(rc, err)] if f]
+    return report(fails, f"{busy} of the last 100 answered 503; status: {st.stdout.splitlines()[0] if st.stdout else st.stderr}")
 
 
 if __name__ == "__main__":
