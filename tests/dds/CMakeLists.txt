@@ -47,6 +47,12 @@ if(CycloneDDS_FOUND AND PNEUMA_IDLC)
     LIBS pneuma_testing pneuma_dds_test_support LABELS dds SERIAL)
   target_compile_definitions(test_dds_interop PRIVATE PNEUMA_CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
   add_dependencies(test_dds_interop cyclone_peer)
+  # A measurement, not a test: endpoint discovery between the links and Cyclone DDS.
+  add_executable(dds_discovery_time dds_discovery_time.cpp)
+  target_link_libraries(dds_discovery_time PRIVATE pneuma_dds_io pneuma_dds_test_support)
+  target_compile_definitions(dds_discovery_time PRIVATE PNEUMA_CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
+  set_target_properties(dds_discovery_time PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_dependencies(dds_discovery_time cyclone_peer)
 else()
   add_test(NAME dds_interop_skipped COMMAND ${CMAKE_COMMAND} -E echo
            "dds interop test skipped: Cyclone DDS or idlc not found at configure time (apt-get install cyclonedds-dev cyclonedds-tools)")

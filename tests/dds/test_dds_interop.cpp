@@ -20,7 +20,7 @@ TEST(DdsInterop, CycloneTakesJointStateAndAnswersWithFloat64MultiArray) {
   const std::string dir = t::temp_dir("interop");
   const std::string domain = "21";
   const pid_t peer =
-      t::spawn({PNEUMA_CYCLONE_PEER, domain, "rt/wrist/joint_states", "rt/peer/array", "20"}, dir + "/peer.out");
+      t::spawn({PNEUMA_CYCLONE_PEER, "echo", domain, "rt/wrist/joint_states", "rt/peer/array", "20"}, dir + "/peer.out");
   const t::Reaper reap(peer);
   BlockHarness pub("dds.publish", {{"message", "joint_state"},
                                    {"topic", "/wrist/joint_states"},
