@@ -59,8 +59,11 @@ CommonParams read_common(Config& c) {
 
   auto& q = e.qos;
   q.reliable = c.choice("reliability", {.def = "reliable", .choices = {"reliable", "best_effort"}}) == "reliable";
-  q.depth = static_cast<std::int32_t>(
-      c.integer("depth", {.def = 8, .min = 1, .max = 4096, .doc = "keep-last history depth"}));
+  q.depth =
+      static_cast<std::int32_t>(c.integer("depth", {.def = kRos2DefaultDepth,
+                                                    .min = 1,
+                                                    .max = 4096,
+                                                    .doc = "keep-last history depth (ROS 2's default profile: 10)"}));
   q.deadline_s = c.real("deadline", {.def = 0.0,
                                      .unit = "s",
                                      .min = 0.0,

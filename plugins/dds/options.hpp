@@ -31,10 +31,14 @@ struct ParticipantOptions {
   friend bool operator==(const ParticipantOptions&, const ParticipantOptions&) = default;
 };
 
+/// The keep-last depth of ROS 2's default QoS profile (rmw_qos_profile_default), the
+/// default of every dds block and link.
+inline constexpr std::int32_t kRos2DefaultDepth = 10;
+
 struct QosOptions {
   bool reliable = true;
-  std::int32_t depth = 8;   ///< keep-last history depth
-  double deadline_s = 0.0;  ///< DDS deadline QoS (offered by a writer, requested by a reader); 0 = none
+  std::int32_t depth = kRos2DefaultDepth;  ///< keep-last history depth
+  double deadline_s = 0.0;                 ///< DDS deadline QoS (offered by a writer, requested by a reader); 0 = none
 };
 
 /// The layout of one message in a flat sample of doubles.

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "dds/options.hpp"
+#include "dds/qos.hpp"
 #include "dds/reader.hpp"
 #include "dds/writer.hpp"
 #include "dds_test_support.hpp"
@@ -261,6 +262,13 @@ std::vector<std::string> own_udp_addresses() {
     if (inodes.count(inode) != 0) out.push_back(local.substr(0, local.find(':')));
   }
   return out;
+}
+
+TEST(DdsQos, KeepLastDepthIsThatOfRos2sDefaultProfile) {
+  const pneuma::dds::QosOptions o;
+  EXPECT_EQ(o.depth, 10);
+  EXPECT_EQ(pneuma::dds::writer_qos(o).history().depth, 10);
+  EXPECT_EQ(pneuma::dds::reader_qos(o).history().depth, 10);
 }
 
 TEST(DdsLinks, UdpStaysOnTheLoopbackInterface) {

@@ -82,6 +82,16 @@ void split_equals_single(const std::string& transport, int domain) {
   EXPECT_NE(t::read_file(dir + "/plant.csv").find(",1,"), std::string::npos);
 }
 
+TEST(DdsBlocksListing, DepthDefaultsToTheKeepLast10OfRos2sDefaultProfile) {
+  const std::string dir = t::temp_dir("listing");
+  for (const char* type : {"dds.publish", "dds.subscribe"}) {
+    const pid_t p = t::spawn({PNEUMA_EXE, "blocks", type}, dir + "/blocks.out");
+    ASSERT_EQ(t::wait_exit(p, 60), 0);
+    const std::string out = t::read_file(dir + "/blocks.out");
+    EXPECT_NE(out.find("depth : integer  default 10  range [1, 4096]"), std::string::npos) << out;
+  }
+}
+
 TEST(DdsSplit, WristLockstepOverSharedMemoryEqualsTheSingleProcessLog) { split_equals_single("shm", 31); }
 TEST(DdsSplit, WristLockstepOverUdpLoopbackEqualsTheSingleProcessLog) { split_equals_single("udp", 32); }
 
