@@ -10,11 +10,18 @@
 //     time) for the next sample and outputs exactly it; a stamped message must carry the
 //     stamp n · tick (the publisher's graph runs the same tick), else a fault. The
 //     publisher's graph sends one sample per tick, so the sample of tick n is the n-th.
+//   on_nan: a sample holding NaN or ±inf never reaches the graph unnoticed: fault (the
+//     default: the block's fault names the value, the element and the topic), hold (the
+//     sample is refused, the outputs keep the last finite one, age goes on growing), or
+//     pass (it is output; the graph's own on_nan then decides). Each is counted
+//     (nonfinite).
 // The value outputs follow `message` and are 0 before the first sample; age is 0 on a step
 // that got one, stamp 0 for float64_array (no header). The parameters are dds.publish's
-// (block_params.cpp) and stale, startup.
+// (block_params.cpp) and stale, startup, on_nan.
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "block_params.hpp"
 #include "dds/reader.hpp"
@@ -42,6 +49,14 @@ class SubscribeBlock final : public Block {
       startup_steps_ = static_cast<std::int64_t>(std::ceil(startup / c.period_s() - 1e-9));
       period_ticks_ = c.period_ticks();
     }
+    const std::string on_nan =
+        c.choice("on_nan", {.def = "fault",
+                            .choices = {"fault", "hold", "pass"},
+                            .doc = "a sample holding NaN or +-inf: fault (the graph stops in its safe state, the "
+                                   "reason names value, element and topic), hold (refused: the outputs keep the "
+                                   "last finite sample, age grows), pass (output as it is: the graph's on_nan "
+                                   "decides); each is counted in nonfinite"});
+    on_nan_ = on_nan == "hold" ? OnNan::hold : on_nan == "pass" ? OnNan::pass : OnNan::fault;
     const DependsOn after_only = p_.ordered ? DependsOn{"after"} : from_state;
     switch (l.message) {
       case Message::float64_array:
@@ -63,6 +78,7 @@ class SubscribeBlock final : public Block {
     c.output("received", received_, {.doc = "samples decoded", .depends_on = after_only});
     c.output("dropped", dropped_, {.doc = "samples lost: ring full or lost on the wire", .depends_on = after_only});
     c.output("bad_size", bad_size_, {.doc = "samples refused: arrays of the wrong size", .depends_on = after_only});
+    c.output("nonfinite", nonfinite_, {.doc = "samples that held NaN or +-inf (on_nan)", .depends_on = after_only});
     c.output("age", age_, {.doc = "steps since the newest sample", .depends_on = after_only});
     c.output("fresh", fresh_, {.doc = "a sample came this step", .depends_on = after_only});
     c.output("stamp", stamp_, {.unit = "s", .doc = "header stamp of the newest sample", .depends_on = after_only});
@@ -70,6 +86,13 @@ class SubscribeBlock final : public Block {
   void activate() override {
     reader_ = std::make_unique<Reader>(p_.endpoint);
     first_n_ = last_n_ = -1;
+    nnonfinite_ = 0;
+    nonfinite_why_.clear();
+    const std::uint32_t n = p_.endpoint.layout.values();
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (const char* what : {"NaN", "+inf", "-inf"})
+        nonfinite_why_.push_back(std::string("dds.subscribe: ") + what + " in " + element(i) + " of a sample on " +
+                                 p_.endpoint.topic + " (on_nan: fault)");
   }
   void step(const Tick& tick) override {
     bool got = false;
@@ -83,16 +106,21 @@ class SubscribeBlock final : public Block {
         fault("dds.subscribe: lockstep: the sample is stamped with another tick");
         return;
       }
-      take(*s);
-      reader_->pop();
-      got = true;
-    } else {
-      while (const Sample* s = reader_->front()) {
+      if (accept(*s)) {
         take(*s);
-        reader_->pop();
         got = true;
       }
+      reader_->pop();
+    } else {
+      while (const Sample* s = reader_->front()) {
+        if (accept(*s)) {
+          take(*s);
+          got = true;
+        }
+        reader_->pop();
+      }
     }
+    nonfinite_ = nnonfinite_;
     if (first_n_ < 0) first_n_ = tick.n;
     if (got) last_n_ = tick.n;
     // In periods of graph time since the newest sample (or since the first step).
@@ -109,6 +137,39 @@ class SubscribeBlock final : public Block {
   void deactivate() override { reader_.reset(); }
 
  private:
+  enum class OnNan : std::uint8_t { fault, hold, pass };
+
+  // The port element of value i of a sample (the Layout's order).
+  std::string element(std::uint32_t i) const {
+    const auto& l = p_.endpoint.layout;
+    const auto at = [](const char* port, std::uint32_t k) { return std::string(port) + "[" + std::to_string(k) + "]"; };
+    switch (l.message) {
+      case Message::float64_array:
+        return at("y", i);
+      case Message::wrench_stamped:
+        return at("wrench", i);
+      case Message::joint_state:
+        break;
+    }
+    if (i < l.size) return at("position", i);
+    i -= l.size;
+    if (l.velocity && i < l.size) return at("velocity", i);
+    if (l.velocity) i -= l.size;
+    return at("effort", i);
+  }
+  // Whether the sample's values reach the outputs under on_nan (counts, may fault).
+  bool accept(const Sample& s) noexcept {
+    for (std::uint32_t i = 0; i < s.count; ++i) {
+      const double x = s.v[i];
+      if (std::isfinite(x)) continue;
+      ++nnonfinite_;
+      if (on_nan_ == OnNan::pass) return true;
+      if (on_nan_ == OnNan::fault) fault(nonfinite_why_[3 * i + (std::isnan(x) ? 0 : x > 0 ? 1 : 2)].c_str());
+      return false;
+    }
+    return true;
+  }
+
   void take(const Sample& s) noexcept {
     const auto& l = p_.endpoint.layout;
     stamp_ = static_cast<double>(s.stamp_ns) * 1e-9;
@@ -125,12 +186,15 @@ class SubscribeBlock final : public Block {
   }
 
   CommonParams p_;
+  OnNan on_nan_ = OnNan::fault;
+  std::vector<std::string> nonfinite_why_;  ///< 3 per value: NaN, +inf, -inf
+  std::int64_t nnonfinite_ = 0;
   std::unique_ptr<Reader> reader_;
   std::int64_t stale_steps_ = 0, startup_steps_ = 0, period_ticks_ = 1, first_n_ = -1, last_n_ = -1;
   Input<std::int64_t> after_;
   Output<double> pos_, vel_, eff_, stamp_;
   Output<bool> yb_, fresh_;
-  Output<std::int64_t> received_, dropped_, bad_size_, age_;
+  Output<std::int64_t> received_, dropped_, bad_size_, nonfinite_, age_;
 };
 
 }  // namespace

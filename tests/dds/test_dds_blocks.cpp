@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -269,6 +270,80 @@ TEST(DdsQos, KeepLastDepthIsThatOfRos2sDefaultProfile) {
   EXPECT_EQ(o.depth, 10);
   EXPECT_EQ(pneuma::dds::writer_qos(o).history().depth, 10);
   EXPECT_EQ(pneuma::dds::reader_qos(o).history().depth, 10);
+}
+
+// Ticks the publisher and the subscriber until the subscriber has faulted or counted
+// `received` samples (10 s at most).
+void exchange_until(BlockHarness& pub, BlockHarness& sub, double received) {
+  for (int i = 0; i < 1000 && sub.fault() == nullptr && sub.output("received") < received; ++i) {
+    pub.tick();
+    sub.tick();
+    sleep_ms(10);
+  }
+}
+
+TEST(DdsBlocks, AnInfinityFromThePeerFaultsNamingTheElementAndTheTopic) {
+  const Params a = {{"message", "float64_array"}, {"topic", "/t/inf"}, {"size", "3"}};
+  BlockHarness pub("dds.publish", with(a, "22"));
+  Params sp = with(a, "22");
+  sp.insert({"stale", "0"});
+  BlockHarness sub("dds.subscribe", sp);  // on_nan: fault, the default
+  pub.fix("u", {1.0, std::numeric_limits<double>::infinity(), 3.0});
+  exchange_until(pub, sub, 1);
+  ASSERT_NE(sub.fault(), nullptr) << "the sample with +inf reached the outputs: y[1] = " << sub.output("y", 1);
+  EXPECT_NE(std::string(sub.fault()).find("+inf in y[1] of a sample on rt/t/inf"), std::string::npos) << sub.fault();
+  EXPECT_EQ(sub.output("nonfinite"), 1);
+  EXPECT_EQ(sub.outputs("y"), (std::vector<double>{0, 0, 0}));  // never the refused values
+}
+
+TEST(DdsBlocks, ANanInABoolArrayIsNotReadAsFalse) {
+  BlockHarness pub("dds.publish", with({{"message", "float64_array"}, {"topic", "/t/nanbool"}, {"size", "2"}}, "23"));
+  BlockHarness sub(
+      "dds.subscribe",
+      with({{"message", "float64_array"}, {"topic", "/t/nanbool"}, {"size", "2"}, {"element", "bool"}, {"stale", "0"}},
+           "23"));
+  pub.fix("u", {1.0, std::nan("")});
+  exchange_until(pub, sub, 1);
+  ASSERT_NE(sub.fault(), nullptr);
+  EXPECT_NE(std::string(sub.fault()).find("NaN in y[1]"), std::string::npos) << sub.fault();
+}
+
+TEST(DdsBlocks, OnNanHoldKeepsTheLastFiniteSampleAndCountsTheOthers) {
+  const Params a = {{"message", "joint_state"}, {"topic", "/t/hold"}, {"size", "2"}, {"effort", "true"}};
+  BlockHarness pub("dds.publish", with(a, "24"));
+  Params sp = with(a, "24");
+  sp.insert({"stale", "0"});
+  sp.insert({"on_nan", "hold"});
+  BlockHarness sub("dds.subscribe", sp);
+  pub.fix("position", {0.5, -0.5}).fix("effort", {1.0, 2.0});
+  exchange_until(pub, sub, 1);
+  ASSERT_EQ(sub.fault(), nullptr);
+  ASSERT_EQ(sub.outputs("position"), (std::vector<double>{0.5, -0.5}));
+  pub.fix("position", {0.25, 0.75}).fix("effort", {-std::numeric_limits<double>::infinity(), 2.0});
+  for (int i = 0; i < 1000 && sub.output("nonfinite") == 0; ++i) {
+    pub.tick();
+    sub.tick();
+    sleep_ms(10);
+  }
+  EXPECT_EQ(sub.fault(), nullptr);
+  EXPECT_GE(sub.output("nonfinite"), 1);
+  EXPECT_EQ(sub.outputs("position"), (std::vector<double>{0.5, -0.5}));  // the last finite sample
+  EXPECT_EQ(sub.outputs("effort"), (std::vector<double>{1.0, 2.0}));
+}
+
+TEST(DdsBlocks, OnNanPassOutputsTheValueAndCountsIt) {
+  const Params a = {{"message", "wrench_stamped"}, {"topic", "/t/pass"}};
+  BlockHarness pub("dds.publish", with(a, "25"));
+  Params sp = with(a, "25");
+  sp.insert({"stale", "0"});
+  sp.insert({"on_nan", "pass"});
+  BlockHarness sub("dds.subscribe", sp);
+  pub.fix("wrench", {1, 2, 3, std::nan(""), 5, 6});
+  exchange_until(pub, sub, 1);
+  EXPECT_EQ(sub.fault(), nullptr);  // the graph's own on_nan decides
+  EXPECT_TRUE(std::isnan(sub.output("wrench", 3)));
+  EXPECT_EQ(sub.output("wrench", 5), 6.0);
+  EXPECT_GE(sub.output("nonfinite"), 1);
 }
 
 TEST(DdsLinks, UdpStaysOnTheLoopbackInterface) {
