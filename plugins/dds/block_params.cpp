@@ -84,6 +84,12 @@ CommonParams read_common(Config& c) {
   p.ordered = c.flag("ordered", {.def = false,
                                  .doc = "declare an input 'after' (int64) that orders this block "
                                         "after its source in the tick"});
+  const std::string node =
+      c.text("node", {.def = "pneuma",
+                      .doc = "the ROS 2 node this endpoint belongs to, as ROS 2 tools show it (ros_discovery_info): "
+                             "name or /namespace/name"});
+  e.node = ros_node_name(node, &why);
+  if (e.node.name.empty()) c.error("parameter 'node': '" + node + "' is not a ROS 2 node name: " + why);
   p.tick_ns = std::llround(c.tick_s() * 1e9);
   return p;
 }

@@ -201,4 +201,41 @@ std::string dds_topic_name(const std::string& ros_name, std::string* why) {
   return "rt/" + n;
 }
 
+namespace {
+// A ROS 2 name token: letters, digits and '_', not starting with a digit; "" if it is one.
+const char* token_error(const std::string& t) {
+  if (t.empty()) return "it has an empty token (\"//\", or a trailing '/')";
+  if (t[0] >= '0' && t[0] <= '9') return "a token does not start with a digit";
+  for (char ch : t)
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_'))
+      return "it holds letters, digits, '_' and '/' only";
+  return "";
+}
+}  // namespace
+
+NodeName ros_node_name(const std::string& text, std::string* why) {
+  auto fail = [&](const std::string& w) {
+    if (why != nullptr) *why = w;
+    return NodeName{"", ""};
+  };
+  if (text.find("//") != std::string::npos) return fail("it has an empty token (\"//\")");
+  const auto slash = text.rfind('/');
+  NodeName n;
+  n.name = slash == std::string::npos ? text : text.substr(slash + 1);
+  n.ns = slash == std::string::npos || slash == 0 ? "/" : text.substr(0, slash);
+  if (n.ns[0] != '/') n.ns = "/" + n.ns;
+  if (const char* e = token_error(n.name); *e != '\0') return fail(std::string("the node name: ") + e);
+  if (n.ns != "/") {
+    std::string rest = n.ns.substr(1);
+    for (std::size_t b = 0;;) {
+      const auto e = rest.find('/', b);
+      if (const char* err = token_error(rest.substr(b, e == std::string::npos ? e : e - b)); *err != '\0')
+        return fail(std::string("the namespace: ") + err);
+      if (e == std::string::npos) break;
+      b = e + 1;
+    }
+  }
+  return n;
+}
+
 }  // namespace pneuma::dds

@@ -41,6 +41,19 @@ struct QosOptions {
   double deadline_s = 0.0;                 ///< DDS deadline QoS (offered by a writer, requested by a reader); 0 = none
 };
 
+/// The ROS 2 node an endpoint belongs to in the graph that ROS 2 tools see
+/// (ros_discovery_info, participant.hpp): namespace "/" or "/a/b", name "pneuma".
+struct NodeName {
+  std::string ns = "/";
+  std::string name = "pneuma";
+  friend bool operator==(const NodeName&, const NodeName&) = default;
+};
+
+/// "/wrist/plant" → {"/wrist", "plant"}; "plant" → {"/", "plant"}; nullopt-like empty
+/// name when `text` is not a ROS 2 node name (tokens of letters, digits and '_', not
+/// starting with a digit). `why` gets the reason.
+NodeName ros_node_name(const std::string& text, std::string* why);
+
 /// The layout of one message in a flat sample of doubles.
 struct Layout {
   Message message = Message::float64_array;
@@ -63,6 +76,7 @@ struct EndpointOptions {
   std::string topic;  ///< DDS topic name, "rt/…"
   Layout layout;
   QosOptions qos;
+  NodeName node;
   std::uint32_t queue = 64;  ///< slots of the ring between the block and the DDS thread
 };
 

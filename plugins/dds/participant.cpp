@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <mutex>
@@ -15,8 +16,15 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "dds/qos.hpp"
+#include "ros2_msgs.h"
+#include "ros2_msgsPubSubTypes.h"
 
 namespace pneuma::dds {
 
@@ -56,6 +64,9 @@ rtps::Locator_t udp_locator(const std::string& address) {
 fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
   fdds::DomainParticipantQos q = fdds::PARTICIPANT_QOS_DEFAULT;
   q.name("pneuma");
+  // What rmw implementations put there: the ROS 2 security enclave ("/" without security).
+  const std::string user_data = "enclave=/;";
+  q.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
   q.transport().use_builtin_transports = false;
   auto& b = q.wire_protocol().builtin;
   if (o.transport == Transport::shm) {
@@ -102,6 +113,55 @@ ScopedPriority::~ScopedPriority() {
   pthread_setschedparam(pthread_self(), policy_, &sp);
 }
 
+Guid to_guid(const rtps::GUID_t& g) {
+  Guid out{};
+  std::memcpy(out.data(), g.guidPrefix.value, 12);
+  std::memcpy(out.data() + 12, g.entityId.value, 4);
+  return out;
+}
+
+struct Participant::Impl {
+  struct Endpoint {
+    const void* entity = nullptr;
+    NodeName node;
+    Guid guid{};
+    fdds::DataWriter* writer = nullptr;
+    fdds::DataReader* reader = nullptr;
+  };
+  fdds::DomainParticipant* p = nullptr;
+  fdds::Publisher* info_publisher = nullptr;
+  fdds::DataWriter* info_writer = nullptr;
+  rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_ info;
+
+  std::mutex endpoints_mutex;  // endpoints, info
+  std::vector<Endpoint> endpoints;
+
+  void publish_info();  // endpoints_mutex held
+};
+
+void Participant::Impl::publish_info() {
+  if (info_writer == nullptr) return;
+  auto& nodes = info.node_entities_info_seq();
+  nodes.clear();
+  for (const auto& e : endpoints) {
+    auto it = std::find_if(nodes.begin(), nodes.end(), [&](const auto& n) {
+      return n.node_namespace() == e.node.ns && n.node_name() == e.node.name;
+    });
+    if (it == nodes.end()) {
+      nodes.emplace_back();
+      it = std::prev(nodes.end());
+      it->node_namespace(e.node.ns);
+      it->node_name(e.node.name);
+    }
+    rmw_dds_common::msg::dds_::Gid_ gid;
+    std::copy(e.guid.begin(), e.guid.end(), gid.data().begin());
+    (e.writer != nullptr ? it->writer_gid_seq() : it->reader_gid_seq()).push_back(gid);
+  }
+  info_writer->write(&info);
+}
+
+Participant::Participant(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
 std::shared_ptr<Participant> Participant::get(const ParticipantOptions& o) {
   std::lock_guard<std::mutex> lock(registry_mutex());
   auto& r = registry();
@@ -114,32 +174,80 @@ std::shared_ptr<Participant> Participant::get(const ParticipantOptions& o) {
     if (it->first == o) return sp;
     ++it;
   }
-  auto* p = fdds::DomainParticipantFactory::get_instance()->create_participant(o.domain, participant_qos(o));
-  if (p == nullptr)
+  auto impl = std::make_unique<Impl>();
+  impl->p = fdds::DomainParticipantFactory::get_instance()->create_participant(o.domain, participant_qos(o));
+  if (impl->p == nullptr)
     throw std::runtime_error("Fast DDS refused a participant on domain " + std::to_string(o.domain) +
                              (o.transport == Transport::udp ? " over UDP on " + o.interface : " over shared memory"));
-  std::shared_ptr<Participant> sp(new Participant(p));
+  // ros_discovery_info as rmw makes it: reliable, transient-local, keep-last 1.
+  fdds::TypeSupport info_type(new rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_PubSubType());
+  info_type.register_type(impl->p);
+  auto* topic = impl->p->create_topic("ros_discovery_info", info_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  impl->info_publisher = impl->p->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  if (topic != nullptr && impl->info_publisher != nullptr) {
+    fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
+    q.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
+    q.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    q.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
+    q.history().depth = 1;
+    q.reliable_writer_qos().times.heartbeatPeriod = duration(0.1);  // a late reader asks soon (Fast DDS: 3 s)
+    impl->info_writer = impl->info_publisher->create_datawriter(topic, q);
+  }
+  if (impl->info_writer == nullptr) {
+    impl->p->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(impl->p);
+    throw std::runtime_error("Fast DDS refused the ros_discovery_info writer on domain " + std::to_string(o.domain));
+  }
+  std::copy_n(impl->p->guid().guidPrefix.value, 12, impl->info.gid().data().begin());
+  std::copy_n(impl->p->guid().entityId.value, 4, impl->info.gid().data().begin() + 12);
+  std::shared_ptr<Participant> sp(new Participant(std::move(impl)));
   r.emplace_back(o, sp);
   return sp;
 }
 
 Participant::~Participant() {
   std::lock_guard<std::mutex> lock(registry_mutex());
-  p_->delete_contained_entities();
-  fdds::DomainParticipantFactory::get_instance()->delete_participant(p_);
+  impl_->p->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->p);
 }
+
+fdds::DomainParticipant& Participant::dds() { return *impl_->p; }
 
 fdds::Topic& Participant::topic(const std::string& name, const fdds::TypeSupport& type) {
   std::lock_guard<std::mutex> lock(registry_mutex());
-  if (p_->find_type(type.get_type_name()).empty()) type.register_type(p_);
-  if (auto* d = p_->lookup_topicdescription(name)) {
+  auto* p = impl_->p;
+  if (p->find_type(type.get_type_name()).empty()) type.register_type(p);
+  if (auto* d = p->lookup_topicdescription(name)) {
     if (d->get_type_name() != type.get_type_name())
       throw std::runtime_error("topic '" + name + "' already has type " + d->get_type_name() + " in this process");
     return *dynamic_cast<fdds::Topic*>(d);
   }
-  auto* t = p_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  auto* t = p->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   if (t == nullptr) throw std::runtime_error("Fast DDS refused topic '" + name + "'");
   return *t;
+}
+
+Guid Participant::guid() const { return to_guid(impl_->p->guid()); }
+
+void Participant::add_endpoint(const NodeName& node, fdds::DataWriter* w) {
+  std::lock_guard<std::mutex> lock(impl_->endpoints_mutex);
+  impl_->endpoints.push_back({w, node, to_guid(w->guid()), w, nullptr});
+  impl_->publish_info();
+}
+
+void Participant::add_endpoint(const NodeName& node, fdds::DataReader* r) {
+  std::lock_guard<std::mutex> lock(impl_->endpoints_mutex);
+  impl_->endpoints.push_back({r, node, to_guid(r->guid()), nullptr, r});
+  impl_->publish_info();
+}
+
+void Participant::remove_endpoint(const void* entity) {
+  std::lock_guard<std::mutex> lock(impl_->endpoints_mutex);
+  auto& v = impl_->endpoints;
+  const auto it = std::find_if(v.begin(), v.end(), [&](const Impl::Endpoint& e) { return e.entity == entity; });
+  if (it == v.end()) return;
+  v.erase(it);
+  impl_->publish_info();
 }
 
 }  // namespace pneuma::dds

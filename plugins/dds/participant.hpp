@@ -3,8 +3,17 @@
 // or UDPv4 restricted to one interface (127.0.0.1 by default) with unicast discovery
 // to the given peers and no multicast locator: nothing leaves the machine unless a graph
 // names another interface. Called from configure/activate/deactivate only (it locks).
+//
+// In the ROS 2 graph the participant is what an rmw implementation makes of a ROS 2
+// context: USER_DATA "enclave=/;", and on topic ros_discovery_info (reliable,
+// transient-local, keep-last 1) one rmw_dds_common/ParticipantEntitiesInfo that lists its
+// nodes (EndpointOptions::node) with the GIDs of their readers and writers, published
+// again whenever an endpoint comes or goes. So `ros2 node list` shows the graph's nodes
+// and `ros2 node info` their topics.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -14,9 +23,18 @@ namespace eprosima::fastdds::dds {
 class DomainParticipant;
 class Topic;
 class TypeSupport;
+class DataWriter;
+class DataReader;
 }  // namespace eprosima::fastdds::dds
+namespace eprosima::fastrtps::rtps {
+struct GUID_t;
+}  // namespace eprosima::fastrtps::rtps
 
 namespace pneuma::dds {
+
+/// An RTPS GUID as the wire carries it: 12 bytes of prefix, 4 of entity id (also the
+/// 16 bytes of a ROS 2 GID since Iron, and of a DDS instance handle in Fast DDS).
+using Guid = std::array<std::uint8_t, 16>;
 
 /// While alive, the calling thread runs SCHED_FIFO at `priority` (0: nothing changes),
 /// so that the threads Fast DDS and the links create meanwhile inherit it; restores the
@@ -43,14 +61,27 @@ class Participant {
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
 
-  eprosima::fastdds::dds::DomainParticipant& dds() { return *p_; }
+  eprosima::fastdds::dds::DomainParticipant& dds();
   /// The topic `name` of type `type` (registered once); throws when the name is taken
   /// with another type.
   eprosima::fastdds::dds::Topic& topic(const std::string& name, const eprosima::fastdds::dds::TypeSupport& type);
 
+  /// This participant's own GUID (entity id 0x000001c1).
+  Guid guid() const;
+  /// An endpoint of `node`: listed on ros_discovery_info (published again now). Remove
+  /// it before deleting it.
+  void add_endpoint(const NodeName& node, eprosima::fastdds::dds::DataWriter* w);
+  void add_endpoint(const NodeName& node, eprosima::fastdds::dds::DataReader* r);
+  void remove_endpoint(const void* entity);
+
+  struct Impl;
+
  private:
-  explicit Participant(eprosima::fastdds::dds::DomainParticipant* p) : p_(p) {}
-  eprosima::fastdds::dds::DomainParticipant* p_;
+  explicit Participant(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
 };
+
+/// A Fast DDS GUID as a Guid.
+Guid to_guid(const eprosima::fastrtps::rtps::GUID_t& g);
 
 }  // namespace pneuma::dds

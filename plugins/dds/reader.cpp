@@ -76,9 +76,11 @@ Reader::Reader(const EndpointOptions& o) : opts_(o), ring_(o.queue), dds_(std::m
     if (dds_->subscriber != nullptr) p.delete_subscriber(dds_->subscriber);
     throw std::runtime_error("Fast DDS refused a reader on '" + o.topic + "'");
   }
+  participant_->add_endpoint(o.node, dds_->reader);
 }
 
 Reader::~Reader() {
+  participant_->remove_endpoint(dds_->reader);
   dds_->reader->set_listener(nullptr);
   dds_->subscriber->delete_datareader(dds_->reader);
   participant_->dds().delete_subscriber(dds_->subscriber);

@@ -54,6 +54,7 @@ Writer::Writer(const EndpointOptions& o) : opts_(o), dds_(std::make_unique<Dds>(
     if (dds_->publisher != nullptr) p.delete_publisher(dds_->publisher);
     throw std::runtime_error("Fast DDS refused a writer on '" + o.topic + "'");
   }
+  participant_->add_endpoint(o.node, dds_->writer);
   running_.store(true);
   thread_ = std::thread([this] { run(); });
 }
@@ -83,6 +84,7 @@ void Writer::stop() {
 
 Writer::~Writer() {
   stop();
+  participant_->remove_endpoint(dds_->writer);
   dds_->publisher->delete_datawriter(dds_->writer);
   participant_->dds().delete_publisher(dds_->publisher);
 }

@@ -1,12 +1,19 @@
-// Interop with a second DDS vendor, as ROS 2 does between its middlewares: tests/dds/
-// cyclone_peer.c (Cyclone DDS, C API, type support from the same IDL by idlc) takes
-// pneuma's sensor_msgs/JointState on rt/wrist/joint_states and answers with a
-// std_msgs/Float64MultiArray on rt/peer/array that echoes the positions it got. UDP on
-// 127.0.0.1, unicast discovery, no multicast. The waits only bound how long discovery and
-// delivery may take on a loaded machine; what is asserted is values, bit for bit.
+// Interop with a second DDS vendor, as ROS 2 does between its middlewares, through
+// tests/dds/cyclone_peer.c (Cyclone DDS, C API, type support from the same IDL by idlc):
+//  - it takes pneuma's sensor_msgs/JointState on rt/wrist/joint_states and answers with a
+//    std_msgs/Float64MultiArray on rt/peer/array that echoes the positions it got;
+//  - it sees the graph as ROS 2 tools do: the participant's USER_DATA and, on
+//    ros_discovery_info, the graph's node with the GIDs of its readers and writers.
+// UDP on 127.0.0.1, unicast discovery, no multicast. The waits only bound how long
+// discovery and delivery may take on a loaded machine; what is asserted is values, bit
+// for bit, and identities.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "dds_test_support.hpp"
 #include "pneuma/testing/block_harness.hpp"
@@ -19,8 +26,8 @@ namespace t = pneuma::dds::testing;
 TEST(DdsInterop, CycloneTakesJointStateAndAnswersWithFloat64MultiArray) {
   const std::string dir = t::temp_dir("interop");
   const std::string domain = "21";
-  const pid_t peer =
-      t::spawn({PNEUMA_CYCLONE_PEER, "echo", domain, "rt/wrist/joint_states", "rt/peer/array", "20"}, dir + "/peer.out");
+  const pid_t peer = t::spawn({PNEUMA_CYCLONE_PEER, "echo", domain, "rt/wrist/joint_states", "rt/peer/array", "20"},
+                              dir + "/peer.out");
   const t::Reaper reap(peer);
   BlockHarness pub("dds.publish", {{"message", "joint_state"},
                                    {"topic", "/wrist/joint_states"},
@@ -60,6 +67,107 @@ TEST(DdsInterop, CycloneTakesJointStateAndAnswersWithFloat64MultiArray) {
   ASSERT_NE(at, std::string::npos);
   const std::string stamp = out.substr(at + 18, out.find(' ', at + 18) - at - 18);
   EXPECT_EQ(stamp.substr(stamp.size() - 6), "000000") << stamp;
+}
+
+// cyclone_peer graph's lines: "KIND GUID key=value ..." → key → value ("guid" for the second word).
+std::vector<std::map<std::string, std::string>> lines_of(const std::string& text, const std::string& kind) {
+  std::vector<std::map<std::string, std::string>> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string w;
+    words >> w;
+    if (w != kind) continue;
+    std::map<std::string, std::string> m;
+    std::string prev;
+    while (words >> w) {
+      const auto eq = w.find('=');
+      if (eq != std::string::npos)
+        m[prev = w.substr(0, eq)] = w.substr(eq + 1);
+      else if (prev.empty())
+        m["guid"] = w;
+      else
+        m[prev] += " " + w;  // "node=/wrist plant": namespace, then name
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::set<std::string> split_commas(const std::string& s) {
+  std::set<std::string> out;
+  std::istringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.insert(item);
+  return out;
+}
+
+TEST(DdsInterop, TheGraphIsARos2NodeOnRosDiscoveryInfo) {
+  const std::string dir = t::temp_dir("ros_graph");
+  const std::string domain = "35";
+  const pid_t peer =
+      t::spawn({PNEUMA_CYCLONE_PEER, "graph", domain, "/wrist", "plant", "1", "1", "60"}, dir + "/peer.out");
+  const t::Reaper reap(peer);
+  // The peer stops at the first sample that lists /wrist/plant with one reader and one
+  // writer: the node of the endpoints made last, so that the sample lists them all.
+  const BlockHarness::Params udp = {{"transport", "udp"}, {"domain", domain}};
+  auto with_udp = [&](BlockHarness::Params p) {
+    p.insert(udp.begin(), udp.end());
+    return p;
+  };
+  BlockHarness pub(
+      "dds.publish",
+      with_udp(
+          {{"message", "joint_state"}, {"topic", "/wrist/joint_states"}, {"size", "1"}, {"node", "/wrist/plant"}}));
+  BlockHarness sub("dds.subscribe", with_udp({{"message", "float64_array"},
+                                              {"topic", "/wrist/valves"},
+                                              {"size", "8"},
+                                              {"node", "/wrist/plant"},
+                                              {"stale", "0"}}));
+  BlockHarness status(
+      "dds.publish",
+      with_udp({{"message", "float64_array"}, {"topic", "/status"}, {"size", "1"}, {"node", "monitor"}}));
+  pub.fix("position", 0.0);
+  status.fix("u", 0.0);
+  status.tick();  // the endpoints exist from the first step on
+  pub.tick();
+  sub.tick();
+  const int code = t::wait_exit(peer, 90);
+  const std::string out = t::read_file(dir + "/peer.out");
+  ASSERT_EQ(code, 0) << "the peer did not see node /wrist/plant on ros_discovery_info:\n" << out.substr(0, 4000);
+
+  const auto participants = lines_of(out, "participant");
+  ASSERT_EQ(participants.size(), 1u) << out;
+  const std::string gid = participants[0].at("guid");
+  EXPECT_EQ(participants[0].at("user_data"), "enclave=/;");
+  std::map<std::string, std::string> writer_of, reader_of;  // topic → GUID
+  for (const auto& w : lines_of(out, "writer")) {
+    EXPECT_EQ(w.at("participant"), gid);
+    writer_of[w.at("topic")] = w.at("guid");
+  }
+  for (const auto& r : lines_of(out, "reader")) {
+    EXPECT_EQ(r.at("participant"), gid);
+    reader_of[r.at("topic")] = r.at("guid");
+  }
+  ASSERT_EQ(writer_of.count("rt/wrist/joint_states"), 1u) << out;
+  ASSERT_EQ(writer_of.count("rt/status"), 1u) << out;
+  ASSERT_EQ(writer_of.count("ros_discovery_info"), 1u) << out;
+  ASSERT_EQ(reader_of.count("rt/wrist/valves"), 1u) << out;
+
+  // The newest ros_discovery_info the peer printed lists both nodes, the info writer in none.
+  std::map<std::string, std::map<std::string, std::string>> node;  // "/wrist plant" → its line
+  for (const auto& i : lines_of(out, "info")) {
+    EXPECT_EQ(i.at("gid"), gid);
+    node[i.at("node")] = i;
+  }
+  ASSERT_EQ(node.count("/wrist plant"), 1u) << out;
+  EXPECT_EQ(split_commas(node["/wrist plant"]["writers"]), std::set<std::string>{writer_of["rt/wrist/joint_states"]});
+  EXPECT_EQ(split_commas(node["/wrist plant"]["readers"]), std::set<std::string>{reader_of["rt/wrist/valves"]});
+  ASSERT_EQ(node.count("/ monitor"), 1u) << out;
+  EXPECT_EQ(split_commas(node["/ monitor"]["writers"]), std::set<std::string>{writer_of["rt/status"]});
+  EXPECT_TRUE(split_commas(node["/ monitor"]["readers"]).empty());
 }
 
 }  // namespace
