@@ -4,11 +4,14 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -16,6 +19,7 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -120,6 +124,17 @@ Guid to_guid(const rtps::GUID_t& g) {
   return out;
 }
 
+namespace {
+
+using Prefix = std::array<std::uint8_t, 12>;
+Prefix prefix_of(const rtps::GUID_t& g) {
+  Prefix p{};
+  std::memcpy(p.data(), g.guidPrefix.value, 12);
+  return p;
+}
+
+}  // namespace
+
 struct Participant::Impl {
   struct Endpoint {
     const void* entity = nullptr;
@@ -129,15 +144,63 @@ struct Participant::Impl {
     fdds::DataReader* reader = nullptr;
   };
   fdds::DomainParticipant* p = nullptr;
+  std::unique_ptr<fdds::DomainParticipantListener> listener;
   fdds::Publisher* info_publisher = nullptr;
   fdds::DataWriter* info_writer = nullptr;
   rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_ info;
 
-  std::mutex endpoints_mutex;  // endpoints, info
+  std::mutex endpoints_mutex;  // endpoints, info, and every call into an endpoint below
   std::vector<Endpoint> endpoints;
 
+  std::mutex known_mutex;  // announced_to: taken in Fast DDS's callbacks
+  std::set<Prefix> announced_to;
+
+  std::mutex announce_mutex;
+  std::condition_variable announce_cv;
+  bool announce_pending = false, stopping = false;
+  std::thread announcer;
+
   void publish_info();  // endpoints_mutex held
+  void announce_loop();
+  // A remote participant has shown, by announcing an endpoint to this participant, that
+  // it knows this participant: announce this participant's endpoints to it once more.
+  void remote_endpoint_seen(const fdds::DomainParticipant* self, const rtps::GUID_t& endpoint) {
+    if (prefix_of(endpoint) == prefix_of(self->guid())) return;  // its own endpoints are reported too
+    {
+      std::lock_guard<std::mutex> lock(known_mutex);
+      if (!announced_to.insert(prefix_of(endpoint)).second) return;
+    }
+    std::lock_guard<std::mutex> lock(announce_mutex);
+    announce_pending = true;
+    announce_cv.notify_one();
+  }
 };
+
+namespace {
+
+class Listener final : public fdds::DomainParticipantListener {
+ public:
+  explicit Listener(Participant::Impl& impl) : impl_(impl) {}
+  void on_participant_discovery(fdds::DomainParticipant*, rtps::ParticipantDiscoveryInfo&& info) override {
+    if (info.status != rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT &&
+        info.status != rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT)
+      return;
+    // Gone: should it come back, it discovers this participant anew.
+    std::lock_guard<std::mutex> lock(impl_.known_mutex);
+    impl_.announced_to.erase(prefix_of(info.info.m_guid));
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant* self, rtps::ReaderDiscoveryInfo&& info) override {
+    if (info.status != rtps::ReaderDiscoveryInfo::REMOVED_READER) impl_.remote_endpoint_seen(self, info.info.guid());
+  }
+  void on_publisher_discovery(fdds::DomainParticipant* self, rtps::WriterDiscoveryInfo&& info) override {
+    if (info.status != rtps::WriterDiscoveryInfo::REMOVED_WRITER) impl_.remote_endpoint_seen(self, info.info.guid());
+  }
+
+ private:
+  Participant::Impl& impl_;
+};
+
+}  // namespace
 
 void Participant::Impl::publish_info() {
   if (info_writer == nullptr) return;
@@ -160,6 +223,27 @@ void Participant::Impl::publish_info() {
   info_writer->write(&info);
 }
 
+void Participant::Impl::announce_loop() {
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(announce_mutex);
+      announce_cv.wait(lock, [this] { return announce_pending || stopping; });
+      if (stopping) return;
+      announce_pending = false;
+    }
+    // Setting an entity's QoS to what it is makes Fast DDS announce the endpoint anew,
+    // to every participant it knows, as a new sample of its discovery topic.
+    std::lock_guard<std::mutex> lock(endpoints_mutex);
+    for (int round = 0; round < 2; ++round) {
+      for (const auto& e : endpoints) {
+        if (e.writer != nullptr) e.writer->set_qos(e.writer->get_qos());
+        if (e.reader != nullptr) e.reader->set_qos(e.reader->get_qos());
+      }
+      if (info_writer != nullptr) info_writer->set_qos(info_writer->get_qos());
+    }
+  }
+}
+
 Participant::Participant(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 std::shared_ptr<Participant> Participant::get(const ParticipantOptions& o) {
@@ -175,7 +259,9 @@ std::shared_ptr<Participant> Participant::get(const ParticipantOptions& o) {
     ++it;
   }
   auto impl = std::make_unique<Impl>();
-  impl->p = fdds::DomainParticipantFactory::get_instance()->create_participant(o.domain, participant_qos(o));
+  impl->listener = std::make_unique<Listener>(*impl);
+  impl->p = fdds::DomainParticipantFactory::get_instance()->create_participant(
+      o.domain, participant_qos(o), impl->listener.get(), fdds::StatusMask::none());
   if (impl->p == nullptr)
     throw std::runtime_error("Fast DDS refused a participant on domain " + std::to_string(o.domain) +
                              (o.transport == Transport::udp ? " over UDP on " + o.interface : " over shared memory"));
@@ -200,13 +286,22 @@ std::shared_ptr<Participant> Participant::get(const ParticipantOptions& o) {
   }
   std::copy_n(impl->p->guid().guidPrefix.value, 12, impl->info.gid().data().begin());
   std::copy_n(impl->p->guid().entityId.value, 4, impl->info.gid().data().begin() + 12);
+  Impl* raw = impl.get();
+  impl->announcer = std::thread([raw] { raw->announce_loop(); });
   std::shared_ptr<Participant> sp(new Participant(std::move(impl)));
   r.emplace_back(o, sp);
   return sp;
 }
 
 Participant::~Participant() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->announce_mutex);
+    impl_->stopping = true;
+    impl_->announce_cv.notify_one();
+  }
+  impl_->announcer.join();
   std::lock_guard<std::mutex> lock(registry_mutex());
+  impl_->p->set_listener(nullptr);
   impl_->p->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->p);
 }

@@ -10,6 +10,11 @@
 // nodes (EndpointOptions::node) with the GIDs of their readers and writers, published
 // again whenever an endpoint comes or goes. So `ros2 node list` shows the graph's nodes
 // and `ros2 node info` their topics.
+//
+// Discovery with other vendors: once a remote participant has announced an endpoint to
+// this one (so it knows this participant), this participant announces its own endpoints
+// to it again (see participant.cpp): an endpoint announcement that reached the remote
+// before it knew this participant is otherwise repeated only by Fast DDS's 1 s heartbeat.
 #pragma once
 
 #include <array>
@@ -68,8 +73,9 @@ class Participant {
 
   /// This participant's own GUID (entity id 0x000001c1).
   Guid guid() const;
-  /// An endpoint of `node`: listed on ros_discovery_info (published again now). Remove
-  /// it before deleting it.
+  /// An endpoint of `node`: listed on ros_discovery_info (published again now) and
+  /// announced again to participants that discover this one late. Remove it before
+  /// deleting it.
   void add_endpoint(const NodeName& node, eprosima::fastdds::dds::DataWriter* w);
   void add_endpoint(const NodeName& node, eprosima::fastdds::dds::DataReader* r);
   void remove_endpoint(const void* entity);

@@ -4,6 +4,7 @@
 // (the waits below only bound how long delivery may take on a loaded machine).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,16 @@
 #include <string>
 #include <thread>
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include "dds/codec.hpp"
 #include "dds/options.hpp"
 #include "dds/qos.hpp"
 #include "dds/reader.hpp"
@@ -344,6 +355,56 @@ TEST(DdsBlocks, OnNanPassOutputsTheValueAndCountsIt) {
   EXPECT_TRUE(std::isnan(sub.output("wrench", 3)));
   EXPECT_EQ(sub.output("wrench", 5), 6.0);
   EXPECT_GE(sub.output("nonfinite"), 1);
+}
+
+// A participant of another process (here: another participant, in Fast DDS itself) that
+// announces an endpoint shows that it knows this participant: this participant then
+// announces its own endpoints to it again, instead of leaving a first announcement that
+// the other missed to Fast DDS's next discovery heartbeat, a second later.
+TEST(DdsLinks, EndpointsAreAnnouncedAgainToAParticipantThatShowsItKnowsThisOne) {
+  namespace fdds = eprosima::fastdds::dds;
+  pneuma::dds::EndpointOptions o;
+  o.participant.domain = 29;
+  o.participant.transport = pneuma::dds::Transport::udp;
+  o.topic = "rt/t/announced";
+  pneuma::dds::Writer writer(o);
+
+  struct Probe final : fdds::DomainParticipantListener {
+    std::atomic<int> discovered{0}, announced_again{0};
+    void on_publisher_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+      if (info.info.topicName().to_string() != "rt/t/announced") return;
+      if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) ++discovered;
+      if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::CHANGED_QOS_WRITER) ++announced_again;
+    }
+  } probe;
+  fdds::DomainParticipantQos q = fdds::PARTICIPANT_QOS_DEFAULT;
+  q.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.push_back("127.0.0.1");
+  // Fast DDS numbers the participants of a process on: after the earlier cases this one's
+  // ports are well past the first five, where a peer looks by default.
+  udp->maxInitialPeersRange = 200;
+  q.transport().user_transports.push_back(udp);
+  eprosima::fastrtps::rtps::Locator_t peer;
+  peer.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, "127.0.0.1");
+  q.wire_protocol().builtin.initialPeersList.push_back(peer);
+  q.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipant* p = factory->create_participant(29, q, &probe, fdds::StatusMask::none());
+  ASSERT_NE(p, nullptr);
+  // An endpoint of the probe, for this participant to discover.
+  const fdds::TypeSupport type = pneuma::dds::make_codec(pneuma::dds::Layout{})->type_support();
+  type.register_type(p);
+  fdds::Topic* topic = p->create_topic("rt/t/probe", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Subscriber* sub = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  ASSERT_NE(sub->create_datareader(topic, fdds::DATAREADER_QOS_DEFAULT), nullptr);
+  for (int i = 0; i < 3000 && probe.announced_again.load() == 0; ++i) sleep_ms(10);
+  EXPECT_GE(probe.discovered.load(), 1);
+  EXPECT_GE(probe.announced_again.load(), 1) << "the writer was announced once only";
+  p->delete_contained_entities();
+  factory->delete_participant(p);
 }
 
 TEST(DdsLinks, UdpStaysOnTheLoopbackInterface) {
