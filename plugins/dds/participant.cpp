@@ -4,6 +4,8 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstring>
 #include <map>
@@ -14,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include <fastdds/rtps/transport/ChainingTransport.h>
+#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -27,6 +31,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "dds/qos.hpp"
+#include "dds/reception_gate.hpp"
 #include "ros2_msgs.h"
 #include "ros2_msgsPubSubTypes.h"
 
@@ -65,7 +70,37 @@ rtps::Locator_t udp_locator(const std::string& address) {
   return loc;
 }
 
-fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
+// UDP: a transport that passes what arrives through a ReceptionGate (reception_gate.hpp).
+struct GatedDescriptor final : public eprosima::fastdds::rtps::ChainingTransportDescriptor {
+  GatedDescriptor(std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> low,
+                  std::shared_ptr<ReceptionGate> g)
+      : ChainingTransportDescriptor(std::move(low)), gate(std::move(g)) {}
+  eprosima::fastdds::rtps::TransportInterface* create_transport() const override;
+  std::shared_ptr<ReceptionGate> gate;
+};
+
+class GatedTransport final : public eprosima::fastdds::rtps::ChainingTransport {
+ public:
+  explicit GatedTransport(const GatedDescriptor& d) : ChainingTransport(d), descriptor_(d) {}
+  eprosima::fastdds::rtps::TransportDescriptorInterface* get_configuration() override { return &descriptor_; }
+  bool send(rtps::SenderResource* low, const rtps::octet* data, std::uint32_t size, rtps::LocatorsIterator* begin,
+            rtps::LocatorsIterator* end, const std::chrono::steady_clock::time_point& timeout) override {
+    return low->send(data, size, begin, end, timeout);
+  }
+  void receive(eprosima::fastdds::rtps::TransportReceiverInterface* next, const rtps::octet* data, std::uint32_t size,
+               const rtps::Locator_t& local, const rtps::Locator_t& remote) override {
+    descriptor_.gate->receive(next, data, size, local, remote);
+  }
+
+ private:
+  GatedDescriptor descriptor_;
+};
+
+eprosima::fastdds::rtps::TransportInterface* GatedDescriptor::create_transport() const {
+  return new GatedTransport(*this);
+}
+
+fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o, const std::shared_ptr<ReceptionGate>& gate) {
   fdds::DomainParticipantQos q = fdds::PARTICIPANT_QOS_DEFAULT;
   q.name("pneuma");
   // What rmw implementations put there: the ROS 2 security enclave ("/" without security).
@@ -80,7 +115,7 @@ fdds::DomainParticipantQos participant_qos(const ParticipantOptions& o) {
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
   udp_locator(o.interface);  // throws for a bad address
   udp->interfaceWhiteList.push_back(o.interface);
-  q.transport().user_transports.push_back(udp);
+  q.transport().user_transports.push_back(std::make_shared<GatedDescriptor>(udp, gate));
   // Unicast discovery on the interface only: a metatraffic unicast locator on it (port 0:
   // Fast DDS puts the well-known port of the participant id), no multicast locator, and
   // the peers' well-known ports as initial peers.
@@ -260,8 +295,10 @@ std::shared_ptr<Participant> Participant::get(const ParticipantOptions& o) {
   }
   auto impl = std::make_unique<Impl>();
   impl->listener = std::make_unique<Listener>(*impl);
+  const auto gate = std::make_shared<ReceptionGate>();
   impl->p = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      o.domain, participant_qos(o), impl->listener.get(), fdds::StatusMask::none());
+      o.domain, participant_qos(o, gate), impl->listener.get(), fdds::StatusMask::none());
+  gate->open();
   if (impl->p == nullptr)
     throw std::runtime_error("Fast DDS refused a participant on domain " + std::to_string(o.domain) +
                              (o.transport == Transport::udp ? " over UDP on " + o.interface : " over shared memory"));

@@ -15,6 +15,8 @@
 // this one (so it knows this participant), this participant announces its own endpoints
 // to it again (see participant.cpp): an endpoint announcement that reached the remote
 // before it knew this participant is otherwise repeated only by Fast DDS's 1 s heartbeat.
+// Over UDP, what arrives while the participant is being created reaches it once it exists
+// (reception_gate.hpp).
 #pragma once
 
 #include <array>

@@ -27,6 +27,7 @@
 #include "dds/options.hpp"
 #include "dds/qos.hpp"
 #include "dds/reader.hpp"
+#include "dds/reception_gate.hpp"
 #include "dds/writer.hpp"
 #include "dds_test_support.hpp"
 #include "pneuma/testing/block_harness.hpp"
@@ -355,6 +356,32 @@ TEST(DdsBlocks, OnNanPassOutputsTheValueAndCountsIt) {
   EXPECT_TRUE(std::isnan(sub.output("wrench", 3)));
   EXPECT_EQ(sub.output("wrench", 5), 6.0);
   EXPECT_GE(sub.output("nonfinite"), 1);
+}
+
+// What a UDP socket of a participant receives before the participant exists reaches it
+// once it does, in order; after that, at once.
+TEST(DdsLinks, WhatArrivesBeforeTheParticipantExistsIsHandedOnAfterwards) {
+  struct Recorder final : eprosima::fastdds::rtps::TransportReceiverInterface {
+    std::vector<std::string> got;
+    void OnDataReceived(const eprosima::fastrtps::rtps::octet* data, const uint32_t size,
+                        const pneuma::dds::ReceptionGate::Locator&,
+                        const pneuma::dds::ReceptionGate::Locator&) override {
+      got.emplace_back(reinterpret_cast<const char*>(data), size);
+    }
+  } r;
+  pneuma::dds::ReceptionGate gate;
+  const pneuma::dds::ReceptionGate::Locator local, remote;
+  auto put = [&](const std::string& text) {
+    gate.receive(&r, reinterpret_cast<const eprosima::fastrtps::rtps::octet*>(text.data()),
+                 static_cast<std::uint32_t>(text.size()), local, remote);
+  };
+  put("SPDP answer");
+  put("SEDP");
+  EXPECT_TRUE(r.got.empty());
+  gate.open();
+  EXPECT_EQ(r.got, (std::vector<std::string>{"SPDP answer", "SEDP"}));
+  put("DATA");
+  EXPECT_EQ(r.got.back(), "DATA");
 }
 
 // A participant of another process (here: another participant, in Fast DDS itself) that
