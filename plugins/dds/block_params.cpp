@@ -59,11 +59,12 @@ CommonParams read_common(Config& c) {
 
   auto& q = e.qos;
   q.reliable = c.choice("reliability", {.def = "reliable", .choices = {"reliable", "best_effort"}}) == "reliable";
-  q.depth =
-      static_cast<std::int32_t>(c.integer("depth", {.def = kRos2DefaultDepth,
-                                                    .min = 1,
-                                                    .max = 4096,
-                                                    .doc = "keep-last history depth (ROS 2's default profile: 10)"}));
+  q.depth = static_cast<std::int32_t>(c.integer(
+      "depth", {.def = kRos2DefaultDepth,
+                .min = 1,
+                .max = 4096,
+                .doc = "keep-last history depth (ROS 2's default profile: 10); mode lockstep: the most samples a "
+                       "writer keeps unacknowledged (keep-all), beyond which the publisher waits"}));
   q.deadline_s = c.real("deadline", {.def = 0.0,
                                      .unit = "s",
                                      .min = 0.0,
@@ -74,8 +75,10 @@ CommonParams read_common(Config& c) {
       c.integer("queue", {.def = 64, .min = 2, .max = 65536, .doc = "ring slots between step() and the DDS thread"}));
   p.lockstep = c.choice("mode", {.def = "free",
                                  .choices = {"free", "lockstep"},
-                                 .doc = "free: never waits (real time); lockstep: waits for the peer's sample of "
-                                        "each tick (simulation only)"}) == "lockstep";
+                                 .doc = "free: never waits (real time); lockstep (simulation only): every tick's "
+                                        "sample reaches every reader, which waits for it (reliable, transient-local, "
+                                        "keep-all)"}) == "lockstep";
+  q.lockstep = p.lockstep;
   p.lockstep_timeout_s = c.real(
       "lockstep_timeout",
       {.def = 30.0, .unit = "s", .max = 3600.0, .above = 0.0, .doc = "lockstep: wall time to wait before a fault"});

@@ -37,8 +37,12 @@ inline constexpr std::int32_t kRos2DefaultDepth = 10;
 
 struct QosOptions {
   bool reliable = true;
-  std::int32_t depth = kRos2DefaultDepth;  ///< keep-last history depth
+  std::int32_t depth = kRos2DefaultDepth;  ///< keep-last history depth; lockstep: see below
   double deadline_s = 0.0;                 ///< DDS deadline QoS (offered by a writer, requested by a reader); 0 = none
+  /// Lockstep: every sample reaches every reader, including one that discovers the writer
+  /// late: reliable, transient-local, keep-all; a writer holds at most `depth` samples
+  /// its readers have not acknowledged (then write() waits), a reader takes them in order.
+  bool lockstep = false;
 };
 
 /// The ROS 2 node an endpoint belongs to in the graph that ROS 2 tools see

@@ -178,6 +178,12 @@ struct Participant::Impl {
     fdds::DataWriter* writer = nullptr;
     fdds::DataReader* reader = nullptr;
   };
+  struct KnownReader {
+    std::string topic;
+    Durability durability = Durability::unknown;
+    bool remote = true;
+  };
+
   fdds::DomainParticipant* p = nullptr;
   std::unique_ptr<fdds::DomainParticipantListener> listener;
   fdds::Publisher* info_publisher = nullptr;
@@ -187,7 +193,8 @@ struct Participant::Impl {
   std::mutex endpoints_mutex;  // endpoints, info, and every call into an endpoint below
   std::vector<Endpoint> endpoints;
 
-  std::mutex known_mutex;  // announced_to: taken in Fast DDS's callbacks
+  mutable std::mutex known_mutex;  // readers, announced_to: taken in Fast DDS's callbacks
+  std::map<Guid, KnownReader> readers;
   std::set<Prefix> announced_to;
 
   std::mutex announce_mutex;
@@ -221,11 +228,29 @@ class Listener final : public fdds::DomainParticipantListener {
         info.status != rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT)
       return;
     // Gone: should it come back, it discovers this participant anew.
+    const Prefix gone = prefix_of(info.info.m_guid);
     std::lock_guard<std::mutex> lock(impl_.known_mutex);
-    impl_.announced_to.erase(prefix_of(info.info.m_guid));
+    impl_.announced_to.erase(gone);
+    for (auto it = impl_.readers.begin(); it != impl_.readers.end();)
+      it = std::equal(gone.begin(), gone.end(), it->first.begin()) ? impl_.readers.erase(it) : std::next(it);
   }
   void on_subscriber_discovery(fdds::DomainParticipant* self, rtps::ReaderDiscoveryInfo&& info) override {
-    if (info.status != rtps::ReaderDiscoveryInfo::REMOVED_READER) impl_.remote_endpoint_seen(self, info.info.guid());
+    const Guid g = to_guid(info.info.guid());
+    if (prefix_of(info.info.guid()) == prefix_of(self->guid())) return;  // its own: add_endpoint() has them
+    {
+      std::lock_guard<std::mutex> lock(impl_.known_mutex);
+      if (info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER) {
+        impl_.readers.erase(g);
+        return;
+      }
+      auto& r = impl_.readers[g];
+      r.topic = info.info.topicName().to_string();
+      r.durability = info.info.m_qos.m_durability.kind >= fdds::TRANSIENT_LOCAL_DURABILITY_QOS
+                         ? Durability::transient_local
+                         : Durability::volatile_;
+      r.remote = true;
+    }
+    impl_.remote_endpoint_seen(self, info.info.guid());
   }
   void on_publisher_discovery(fdds::DomainParticipant* self, rtps::WriterDiscoveryInfo&& info) override {
     if (info.status != rtps::WriterDiscoveryInfo::REMOVED_WRITER) impl_.remote_endpoint_seen(self, info.info.guid());
@@ -367,9 +392,15 @@ void Participant::add_endpoint(const NodeName& node, fdds::DataWriter* w) {
   impl_->publish_info();
 }
 
-void Participant::add_endpoint(const NodeName& node, fdds::DataReader* r) {
+void Participant::add_endpoint(const NodeName& node, fdds::DataReader* r, bool transient_local) {
+  const Guid g = to_guid(r->guid());
+  {
+    std::lock_guard<std::mutex> lock(impl_->known_mutex);
+    impl_->readers[g] = {r->get_topicdescription()->get_name(),
+                         transient_local ? Durability::transient_local : Durability::volatile_, false};
+  }
   std::lock_guard<std::mutex> lock(impl_->endpoints_mutex);
-  impl_->endpoints.push_back({r, node, to_guid(r->guid()), nullptr, r});
+  impl_->endpoints.push_back({r, node, g, nullptr, r});
   impl_->publish_info();
 }
 
@@ -378,8 +409,31 @@ void Participant::remove_endpoint(const void* entity) {
   auto& v = impl_->endpoints;
   const auto it = std::find_if(v.begin(), v.end(), [&](const Impl::Endpoint& e) { return e.entity == entity; });
   if (it == v.end()) return;
+  if (it->reader != nullptr) {
+    std::lock_guard<std::mutex> known(impl_->known_mutex);
+    impl_->readers.erase(it->guid);
+  }
   v.erase(it);
   impl_->publish_info();
+}
+
+Durability Participant::reader_durability(const Guid& reader) const {
+  std::lock_guard<std::mutex> lock(impl_->known_mutex);
+  const auto it = impl_->readers.find(reader);
+  return it == impl_->readers.end() ? Durability::unknown : it->second.durability;
+}
+
+DiscoveredReaders Participant::discovered_readers(const std::string& topic) const {
+  DiscoveredReaders out;
+  std::lock_guard<std::mutex> lock(impl_->known_mutex);
+  for (const auto& [g, r] : impl_->readers) {
+    if (!r.remote || r.topic != topic) continue;
+    if (r.durability == Durability::transient_local)
+      ++out.transient_local;
+    else
+      ++out.volatile_;
+  }
+  return out;
 }
 
 }  // namespace pneuma::dds

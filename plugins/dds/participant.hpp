@@ -59,6 +59,15 @@ class ScopedPriority {
   int old_priority_ = 0;
 };
 
+/// What this participant knows of a reader's durability (remote readers from discovery,
+/// its own from add_endpoint).
+enum class Durability : std::uint8_t { unknown, volatile_, transient_local };
+
+/// Remote readers of a topic that this participant has discovered.
+struct DiscoveredReaders {
+  int transient_local = 0, volatile_ = 0;
+};
+
 class Participant {
  public:
   /// The shared participant for `o`, created on first use; throws std::runtime_error
@@ -79,8 +88,13 @@ class Participant {
   /// announced again to participants that discover this one late. Remove it before
   /// deleting it.
   void add_endpoint(const NodeName& node, eprosima::fastdds::dds::DataWriter* w);
-  void add_endpoint(const NodeName& node, eprosima::fastdds::dds::DataReader* r);
+  void add_endpoint(const NodeName& node, eprosima::fastdds::dds::DataReader* r, bool transient_local);
   void remove_endpoint(const void* entity);
+
+  /// The durability a reader requested, as far as this participant knows it.
+  Durability reader_durability(const Guid& reader) const;
+  /// Remote readers on `topic` this participant has discovered (matched or not).
+  DiscoveredReaders discovered_readers(const std::string& topic) const;
 
   struct Impl;
 

@@ -2,12 +2,18 @@
 // idl/ros2_msgs.idl). step() copies its inputs into a preallocated ring slot, stamps it
 // with the graph's time (header.stamp = n · tick, integer nanoseconds) and wakes the
 // writer thread (writer.hpp): no allocation, no lock, no blocking call; a full ring is
-// a counted drop. mode: lockstep (simulation only) waits, before the first sample, for a
-// matched reader and, when the ring is full, for a free slot, so that no sample is lost
-// (lockstep_timeout of wall time, then a fault).
+// a counted drop. mode: lockstep (simulation only): every tick's sample reaches every
+// reader. Before the first sample the block waits for `readers` matched readers that
+// requested transient-local durability (a volatile one would lose what was written before
+// it discovered the writer, which another vendor's reader may do well after this side
+// has matched it); the writer keeps what they have not acknowledged (writer.hpp), and
+// when the ring is full the block waits for a free slot (each wait: lockstep_timeout of
+// wall time, then a fault saying what was missing).
 // The inputs follow `message`; the parameters, the same for dds.subscribe, are read in
 // block_params.cpp.
+#include <algorithm>
 #include <memory>
+#include <string>
 
 #include "block_params.hpp"
 #include "dds/writer.hpp"
@@ -41,6 +47,11 @@ class PublishBlock final : public Block {
         break;
     }
     if (p_.ordered) c.input("after", after_, {.doc = "ordering only: this block steps after its source"});
+    readers_ = static_cast<int>(
+        c.integer("readers", {.def = 1,
+                              .min = 1,
+                              .max = 1000,
+                              .doc = "mode lockstep: transient-local readers to wait for before the first sample"}));
     c.output("sent", sent_, {.doc = "samples handed to the DDS thread"});
     c.output("dropped", dropped_, {.doc = "samples dropped: the ring was full"});
   }
@@ -51,8 +62,16 @@ class PublishBlock final : public Block {
   }
   void step(const Tick& tick) override {
     if (!matched_once_) {
-      if (!wait_for([this] { return writer_->matched() > 0; }, p_.lockstep_timeout_s)) {
-        fault("dds.publish: lockstep: no reader matched within lockstep_timeout");
+      DiscoveredReaders seen;  // the most of each kind at any time of the wait, for the fault
+      if (!wait_for(
+              [&] {
+                const DiscoveredReaders d = writer_->discovered_readers();
+                seen.transient_local = std::max(seen.transient_local, d.transient_local);
+                seen.volatile_ = std::max(seen.volatile_, d.volatile_);
+                return writer_->matched_readers().transient_local >= readers_;
+              },
+              p_.lockstep_timeout_s)) {
+        no_readers_fault(seen);
         return;
       }
       matched_once_ = true;
@@ -62,7 +81,10 @@ class PublishBlock final : public Block {
       s = writer_->slot();
     if (s == nullptr) {
       ++ndropped_;
-      if (p_.lockstep) fault("dds.publish: lockstep: the DDS thread took no sample within lockstep_timeout");
+      if (p_.lockstep)
+        fault(
+            "dds.publish: lockstep: the ring stayed full for lockstep_timeout: the readers did not acknowledge "
+            "the samples before");
     } else {
       fill(*s, tick);
       writer_->put();
@@ -74,6 +96,20 @@ class PublishBlock final : public Block {
   void deactivate() override { writer_.reset(); }
 
  private:
+  // Lockstep only (simulation: the message is composed here, once).
+  void no_readers_fault(const DiscoveredReaders& d) {
+    const MatchedReaders m = writer_->matched_readers();
+    why_ = "dds.publish: lockstep: " + std::to_string(m.transient_local) + " of " + std::to_string(readers_) +
+           " transient-local reader(s) matched on " + p_.endpoint.topic + " within lockstep_timeout (" +
+           std::to_string(m.volatile_ + m.unknown) + " other matched";
+    if (d.volatile_ > 0)
+      why_ += "; " + std::to_string(d.volatile_) +
+              " volatile reader(s) of another participant seen: lockstep needs readers with durability "
+              "transient_local, a volatile one misses the ticks written before it discovers this writer";
+    why_ += ")";
+    fault(why_.c_str());
+  }
+
   void fill(Sample& s, const Tick& tick) const noexcept {
     const auto& l = p_.endpoint.layout;
     s.stamp_ns = tick.n * p_.tick_ns;
@@ -94,6 +130,8 @@ class PublishBlock final : public Block {
   CommonParams p_;
   std::unique_ptr<Writer> writer_;
   bool matched_once_ = true;
+  int readers_ = 1;
+  std::string why_;
   std::int64_t nsent_ = 0, ndropped_ = 0;
   Input<double> u_, pos_, vel_, eff_;
   Input<bool> ub_;

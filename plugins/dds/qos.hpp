@@ -1,5 +1,6 @@
-// QosOptions → Fast DDS DataWriterQos / DataReaderQos (reliability, keep-last depth,
-// deadline; volatile durability, synchronous publishing).
+// QosOptions → Fast DDS DataWriterQos / DataReaderQos: reliability, keep-last depth and
+// volatile durability (ROS 2's default profile), deadline, synchronous publishing; lockstep:
+// reliable, keep-all, transient-local (options.hpp).
 #pragma once
 
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>

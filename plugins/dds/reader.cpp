@@ -60,7 +60,8 @@ struct Reader::Dds {
   fdds::DataReader* reader = nullptr;
 };
 
-Reader::Reader(const EndpointOptions& o) : opts_(o), ring_(o.queue), dds_(std::make_unique<Dds>()) {
+Reader::Reader(const EndpointOptions& o)
+    : opts_(o), ring_(o.qos.lockstep ? 2 : o.queue), dds_(std::make_unique<Dds>()) {
   const ScopedPriority inherit(o.participant.priority);  // for the threads made here
   participant_ = Participant::get(o.participant);
   dds_->codec = make_codec(o.layout);
@@ -68,7 +69,8 @@ Reader::Reader(const EndpointOptions& o) : opts_(o), ring_(o.queue), dds_(std::m
   auto& p = participant_->dds();
   dds_->listener = std::make_unique<Listener>(*dds_->codec, ring_, counters_);
   dds_->subscriber = p.create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  fdds::StatusMask mask = fdds::StatusMask::data_available();
+  // Lockstep: the block takes the samples itself (take()), the listener only counts.
+  fdds::StatusMask mask = o.qos.lockstep ? fdds::StatusMask::none() : fdds::StatusMask::data_available();
   mask << fdds::StatusMask::sample_lost() << fdds::StatusMask::subscription_matched();
   if (dds_->subscriber != nullptr)
     dds_->reader = dds_->subscriber->create_datareader(&topic, reader_qos(o.qos), dds_->listener.get(), mask);
@@ -76,7 +78,21 @@ Reader::Reader(const EndpointOptions& o) : opts_(o), ring_(o.queue), dds_(std::m
     if (dds_->subscriber != nullptr) p.delete_subscriber(dds_->subscriber);
     throw std::runtime_error("Fast DDS refused a reader on '" + o.topic + "'");
   }
-  participant_->add_endpoint(o.node, dds_->reader);
+  participant_->add_endpoint(o.node, dds_->reader, o.qos.lockstep);
+}
+
+Take Reader::take(Sample& s) {
+  fdds::SampleInfo info;
+  while (dds_->reader->take_next_sample(dds_->codec->message(), &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data) continue;
+    if (!dds_->codec->decode(s)) {
+      counters_.bad_size.fetch_add(1, std::memory_order_relaxed);
+      return Take::bad_size;
+    }
+    counters_.received.fetch_add(1, std::memory_order_relaxed);
+    return Take::sample;
+  }
+  return Take::none;
 }
 
 Reader::~Reader() {

@@ -7,9 +7,11 @@
 //     the block raises the graph's fault ("dds.subscribe: stale data"), which puts the
 //     graph's actuators in their safe state and stops the run.
 //   mode: lockstep (simulation only): step() of tick n waits (lockstep_timeout of wall
-//     time) for the next sample and outputs exactly it; a stamped message must carry the
-//     stamp n · tick (the publisher's graph runs the same tick), else a fault. The
-//     publisher's graph sends one sample per tick, so the sample of tick n is the n-th.
+//     time) for the next sample, which it takes straight from the DDS reader (keep-all,
+//     transient-local: none is lost, reader.hpp), and outputs exactly it; a stamped
+//     message must carry the stamp n · tick (the publisher's graph runs the same tick),
+//     else a fault. The publisher's graph sends one sample per tick, so the sample of
+//     tick n is the n-th.
 //   on_nan: a sample holding NaN or ±inf never reaches the graph unnoticed: fault (the
 //     default: the block's fault names the value, the element and the topic), hold (the
 //     sample is refused, the outputs keep the last finite one, age goes on growing), or
@@ -97,20 +99,23 @@ class SubscribeBlock final : public Block {
   void step(const Tick& tick) override {
     bool got = false;
     if (p_.lockstep) {
-      if (!wait_for([this] { return reader_->front() != nullptr; }, p_.lockstep_timeout_s)) {
+      Take t = Take::none;
+      if (!wait_for([&] { return (t = reader_->take(lock_sample_)) != Take::none; }, p_.lockstep_timeout_s)) {
         fault("dds.subscribe: lockstep: no sample within lockstep_timeout");
         return;
       }
-      const Sample* s = reader_->front();
-      if (p_.endpoint.layout.stamped() && s->stamp_ns != tick.n * p_.tick_ns) {
+      if (t == Take::bad_size) {
+        fault("dds.subscribe: lockstep: the sample of this tick has arrays of another size than the block's");
+        return;
+      }
+      if (p_.endpoint.layout.stamped() && lock_sample_.stamp_ns != tick.n * p_.tick_ns) {
         fault("dds.subscribe: lockstep: the sample is stamped with another tick");
         return;
       }
-      if (accept(*s)) {
-        take(*s);
+      if (accept(lock_sample_)) {
+        take(lock_sample_);
         got = true;
       }
-      reader_->pop();
     } else {
       while (const Sample* s = reader_->front()) {
         if (accept(*s)) {
@@ -189,6 +194,7 @@ class SubscribeBlock final : public Block {
   OnNan on_nan_ = OnNan::fault;
   std::vector<std::string> nonfinite_why_;  ///< 3 per value: NaN, +inf, -inf
   std::int64_t nnonfinite_ = 0;
+  Sample lock_sample_;
   std::unique_ptr<Reader> reader_;
   std::int64_t stale_steps_ = 0, startup_steps_ = 0, period_ticks_ = 1, first_n_ = -1, last_n_ = -1;
   Input<std::int64_t> after_;

@@ -44,7 +44,7 @@ if(CycloneDDS_FOUND AND PNEUMA_IDLC)
   target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc)
   set_target_properties(cyclone_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   pneuma_add_test(test_dds_interop SOURCES test_dds_interop.cpp
-    LIBS pneuma_testing pneuma_dds_test_support LABELS dds SERIAL)
+    LIBS pneuma_dds_io pneuma_testing pneuma_dds_test_support LABELS dds SERIAL)
   target_compile_definitions(test_dds_interop PRIVATE PNEUMA_CYCLONE_PEER="$<TARGET_FILE:cyclone_peer>")
   add_dependencies(test_dds_interop cyclone_peer)
   # A measurement, not a test: endpoint discovery between the links and Cyclone DDS.

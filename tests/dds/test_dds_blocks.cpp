@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -356,6 +357,76 @@ TEST(DdsBlocks, OnNanPassOutputsTheValueAndCountsIt) {
   EXPECT_TRUE(std::isnan(sub.output("wrench", 3)));
   EXPECT_EQ(sub.output("wrench", 5), 6.0);
   EXPECT_GE(sub.output("nonfinite"), 1);
+}
+
+TEST(DdsBlocks, LockstepPublisherWaitsForATransientLocalReaderAndSaysWhatItFound) {
+  // A free-running subscriber's reader is volatile: it would miss what the publisher wrote
+  // before it discovered the writer, so it is not the reader lockstep waits for.
+  const Params a = {{"message", "float64_array"}, {"topic", "/t/volatile"}, {"size", "1"}};
+  Params sp = with(a, "26");
+  sp.insert({"stale", "0"});
+  BlockHarness sub("dds.subscribe", sp);
+  sub.tick();
+  Params pp = with(a, "26");
+  pp.insert({"mode", "lockstep"});
+  pp.insert({"lockstep_timeout", "1s"});
+  BlockHarness pub("dds.publish", pp);
+  pub.fix("u", 1.0);
+  pub.tick();
+  ASSERT_NE(pub.fault(), nullptr) << "a lockstep publisher wrote to a volatile reader only";
+  const std::string why = pub.fault();
+  EXPECT_NE(why.find("0 of 1 transient-local reader(s) matched on rt/t/volatile"), std::string::npos) << why;
+  EXPECT_NE(why.find("1 other matched"), std::string::npos) << why;
+  EXPECT_EQ(pub.output("sent"), 0);
+}
+
+TEST(DdsBlocks, LockstepPublisherWaitsForAsManyReadersAsItIsTold) {
+  const Params a = {{"message", "float64_array"}, {"topic", "/t/two"}, {"size", "1"}, {"mode", "lockstep"}};
+  Params sp = with(a, "27");
+  sp.insert({"lockstep_timeout", "3s"});
+  BlockHarness sub("dds.subscribe", sp);
+  Params pp = with(a, "27");
+  pp.insert({"readers", "2"});
+  pp.insert({"lockstep_timeout", "1s"});
+  BlockHarness pub("dds.publish", pp);
+  pub.fix("u", 1.0);
+  std::thread t([&] { sub.tick(); });  // activates the reader, then waits (in vain) for tick 0
+  pub.tick();
+  t.join();
+  ASSERT_NE(pub.fault(), nullptr);
+  EXPECT_NE(std::string(pub.fault()).find(" of 2 transient-local reader(s) matched on rt/t/two"), std::string::npos)
+      << pub.fault();
+  EXPECT_NE(sub.fault(), nullptr);  // and the reader saw nothing
+}
+
+TEST(DdsBlocks, LockstepLosesNoTickWhenThePublisherRunsFarAhead) {
+  // The publisher's graph runs 300 ticks ahead before the subscriber's takes its second:
+  // more than the subscriber's ring (64). Every tick arrives, in order, stamped with its
+  // own time.
+  const Params a = {{"message", "joint_state"}, {"topic", "/t/ahead"}, {"size", "1"}, {"mode", "lockstep"}};
+  BlockHarness pub("dds.publish", with(a, "28"));
+  BlockHarness sub("dds.subscribe", with(a, "28"));
+  std::atomic<int> published{0};
+  std::thread t([&] {
+    for (int n = 0; n < 1000 && pub.fault() == nullptr; ++n) {
+      pub.fix("position", static_cast<double>(n));
+      pub.tick();
+      published.fetch_add(1);
+    }
+  });
+  sub.tick();  // activates the reader (the publisher waits for it) and takes tick 0
+  for (int i = 0; i < 6000 && published.load() < 300; ++i) sleep_ms(10);
+  ASSERT_GE(published.load(), 300);
+  for (int n = 1; n < 1000 && sub.fault() == nullptr; ++n) {
+    sub.tick();
+    ASSERT_EQ(sub.output("position"), static_cast<double>(n)) << "tick " << n;
+  }
+  t.join();
+  EXPECT_EQ(pub.fault(), nullptr) << pub.fault();
+  EXPECT_EQ(sub.fault(), nullptr) << sub.fault();
+  EXPECT_EQ(sub.output("received"), 1000);
+  EXPECT_EQ(sub.output("dropped"), 0);
+  EXPECT_DOUBLE_EQ(sub.output("stamp"), 0.999);
 }
 
 // What a UDP socket of a participant receives before the participant exists reaches it

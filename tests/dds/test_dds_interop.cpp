@@ -2,6 +2,8 @@
 // tests/dds/cyclone_peer.c (Cyclone DDS, C API, type support from the same IDL by idlc):
 //  - it takes pneuma's sensor_msgs/JointState on rt/wrist/joint_states and answers with a
 //    std_msgs/Float64MultiArray on rt/peer/array that echoes the positions it got;
+//  - a transient-local reader that discovers a lockstep publisher only after its first
+//    ticks (the peer is stopped meanwhile) still takes every tick, in order;
 //  - it sees the graph as ROS 2 tools do: the participant's USER_DATA and, on
 //    ros_discovery_info, the graph's node with the GIDs of its readers and writers.
 // UDP on 127.0.0.1, unicast discovery, no multicast. The waits only bound how long
@@ -9,11 +11,16 @@
 // for bit, and identities.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "dds/participant.hpp"
+#include "dds/writer.hpp"
 
 #include "dds_test_support.hpp"
 #include "pneuma/testing/block_harness.hpp"
@@ -67,6 +74,63 @@ TEST(DdsInterop, CycloneTakesJointStateAndAnswersWithFloat64MultiArray) {
   ASSERT_NE(at, std::string::npos);
   const std::string stamp = out.substr(at + 18, out.find(' ', at + 18) - at - 18);
   EXPECT_EQ(stamp.substr(stamp.size() - 6), "000000") << stamp;
+}
+
+TEST(DdsInterop, ALockstepPublisherDeliversEveryTickToACycloneReaderThatDiscoversItLate) {
+  const std::string dir = t::temp_dir("late_reader");
+  const std::string domain = "34", topic = "rt/late/joint_states";
+  const int ticks = 200;
+  const pid_t peer = t::spawn(
+      {PNEUMA_CYCLONE_PEER, "take", domain, topic, std::to_string(ticks), "120", "transient_local"}, dir + "/peer.out");
+  const t::Reaper reap(peer);
+  pneuma::dds::ParticipantOptions po;
+  po.domain = 34;
+  po.transport = pneuma::dds::Transport::udp;
+  // The links of a lockstep dds.publish (the block's wait for its readers: test_dds_blocks).
+  pneuma::dds::EndpointOptions o;
+  o.participant.domain = 34;
+  o.participant.transport = pneuma::dds::Transport::udp;
+  o.topic = topic;
+  o.layout.message = pneuma::dds::Message::joint_state;
+  o.qos.lockstep = true;
+  // This process knows the peer's reader before its writer exists ...
+  const auto participant = pneuma::dds::Participant::get(o.participant);
+  for (int i = 0; i < 3000 && participant->discovered_readers(topic).transient_local == 0; ++i) t::sleep_ms(10);
+  ASSERT_EQ(participant->discovered_readers(topic).transient_local, 1) << t::read_file(dir + "/peer.out");
+  // ... and the peer cannot learn of the writer before the first ticks are written.
+  ASSERT_EQ(kill(peer, SIGSTOP), 0);
+  pneuma::dds::Writer writer(o);
+  for (int i = 0; i < 3000 && writer.matched_readers().transient_local == 0; ++i) t::sleep_ms(10);
+  ASSERT_EQ(writer.matched_readers().transient_local, 1);
+  auto put = [&](int n) {
+    pneuma::dds::Sample* s = writer.slot();
+    for (int i = 0; i < 6000 && s == nullptr; ++i) {  // a full ring: the readers have not acknowledged yet
+      t::sleep_ms(10);
+      s = writer.slot();
+    }
+    ASSERT_NE(s, nullptr) << "tick " << n;
+    s->stamp_ns = n * 1000000LL;
+    s->count = 1;
+    s->v[0] = n;
+    writer.put();
+  };
+  for (int n = 0; n < 50; ++n) put(n);  // fewer than the ring holds
+  ASSERT_EQ(kill(peer, SIGCONT), 0);
+  for (int n = 50; n < ticks; ++n) put(n);
+  writer.stop();
+  EXPECT_EQ(writer.write_errors(), 0);
+  EXPECT_EQ(t::wait_exit(peer, 120), 0) << t::read_file(dir + "/peer.out").substr(0, 2000);
+  std::istringstream out(t::read_file(dir + "/peer.out"));
+  std::string line;
+  int n = 0;
+  while (std::getline(out, line)) {
+    if (line.rfind("joint_state ", 0) != 0) continue;
+    char want[96];
+    std::snprintf(want, sizeof want, "joint_state stamp=0.%09d names=joint0 position=%d", n * 1000000, n);
+    ASSERT_EQ(line, want) << "sample " << n;
+    ++n;
+  }
+  EXPECT_EQ(n, ticks);
 }
 
 // cyclone_peer graph's lines: "KIND GUID key=value ..." → key → value ("guid" for the second word).
