@@ -285,10 +285,12 @@ TEST(DdsQos, KeepLastDepthIsThatOfRos2sDefaultProfile) {
   EXPECT_EQ(pneuma::dds::reader_qos(o).history().depth, 10);
 }
 
-// Ticks the publisher and the subscriber until the subscriber has faulted or counted
-// `received` samples (10 s at most).
-void exchange_until(BlockHarness& pub, BlockHarness& sub, double received) {
-  for (int i = 0; i < 1000 && sub.fault() == nullptr && sub.output("received") < received; ++i) {
+// Ticks the publisher and the subscriber until a step of the subscriber has taken a sample,
+// refused one for its values, or faulted (10 s at most). Not on `received`: the listener
+// counts a sample as it puts it into the ring, so a step may see the count before the
+// sample.
+void exchange_until_handled(BlockHarness& pub, BlockHarness& sub) {
+  for (int i = 0; i < 1000 && sub.fault() == nullptr && sub.output("fresh") == 0 && sub.output("nonfinite") == 0; ++i) {
     pub.tick();
     sub.tick();
     sleep_ms(10);
@@ -302,10 +304,10 @@ TEST(DdsBlocks, AnInfinityFromThePeerFaultsNamingTheElementAndTheTopic) {
   sp.insert({"stale", "0"});
   BlockHarness sub("dds.subscribe", sp);  // on_nan: fault, the default
   pub.fix("u", {1.0, std::numeric_limits<double>::infinity(), 3.0});
-  exchange_until(pub, sub, 1);
+  exchange_until_handled(pub, sub);
   ASSERT_NE(sub.fault(), nullptr) << "the sample with +inf reached the outputs: y[1] = " << sub.output("y", 1);
   EXPECT_NE(std::string(sub.fault()).find("+inf in y[1] of a sample on rt/t/inf"), std::string::npos) << sub.fault();
-  EXPECT_EQ(sub.output("nonfinite"), 1);
+  EXPECT_GE(sub.output("nonfinite"), 1);                        // several samples may come in one step
   EXPECT_EQ(sub.outputs("y"), (std::vector<double>{0, 0, 0}));  // never the refused values
 }
 
@@ -316,7 +318,7 @@ TEST(DdsBlocks, ANanInABoolArrayIsNotReadAsFalse) {
       with({{"message", "float64_array"}, {"topic", "/t/nanbool"}, {"size", "2"}, {"element", "bool"}, {"stale", "0"}},
            "23"));
   pub.fix("u", {1.0, std::nan("")});
-  exchange_until(pub, sub, 1);
+  exchange_until_handled(pub, sub);
   ASSERT_NE(sub.fault(), nullptr);
   EXPECT_NE(std::string(sub.fault()).find("NaN in y[1]"), std::string::npos) << sub.fault();
 }
@@ -329,7 +331,7 @@ TEST(DdsBlocks, OnNanHoldKeepsTheLastFiniteSampleAndCountsTheOthers) {
   sp.insert({"on_nan", "hold"});
   BlockHarness sub("dds.subscribe", sp);
   pub.fix("position", {0.5, -0.5}).fix("effort", {1.0, 2.0});
-  exchange_until(pub, sub, 1);
+  exchange_until_handled(pub, sub);
   ASSERT_EQ(sub.fault(), nullptr);
   ASSERT_EQ(sub.outputs("position"), (std::vector<double>{0.5, -0.5}));
   pub.fix("position", {0.25, 0.75}).fix("effort", {-std::numeric_limits<double>::infinity(), 2.0});
@@ -352,7 +354,7 @@ TEST(DdsBlocks, OnNanPassOutputsTheValueAndCountsIt) {
   sp.insert({"on_nan", "pass"});
   BlockHarness sub("dds.subscribe", sp);
   pub.fix("wrench", {1, 2, 3, std::nan(""), 5, 6});
-  exchange_until(pub, sub, 1);
+  exchange_until_handled(pub, sub);
   EXPECT_EQ(sub.fault(), nullptr);  // the graph's own on_nan decides
   EXPECT_TRUE(std::isnan(sub.output("wrench", 3)));
   EXPECT_EQ(sub.output("wrench", 5), 6.0);
