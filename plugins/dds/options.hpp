@@ -31,11 +31,32 @@ struct ParticipantOptions {
   friend bool operator==(const ParticipantOptions&, const ParticipantOptions&) = default;
 };
 
+/// The keep-last depth of ROS 2's default QoS profile (rmw_qos_profile_default), the
+/// default of every dds block and link.
+inline constexpr std::int32_t kRos2DefaultDepth = 10;
+
 struct QosOptions {
   bool reliable = true;
-  std::int32_t depth = 8;   ///< keep-last history depth
-  double deadline_s = 0.0;  ///< DDS deadline QoS (offered by a writer, requested by a reader); 0 = none
+  std::int32_t depth = kRos2DefaultDepth;  ///< keep-last history depth; lockstep: see below
+  double deadline_s = 0.0;                 ///< DDS deadline QoS (offered by a writer, requested by a reader); 0 = none
+  /// Lockstep: every sample reaches every reader, including one that discovers the writer
+  /// late: reliable, transient-local, keep-all; a writer holds at most `depth` samples
+  /// its readers have not acknowledged (then write() waits), a reader takes them in order.
+  bool lockstep = false;
 };
+
+/// The ROS 2 node an endpoint belongs to in the graph that ROS 2 tools see
+/// (ros_discovery_info, participant.hpp): namespace "/" or "/a/b", name "pneuma".
+struct NodeName {
+  std::string ns = "/";
+  std::string name = "pneuma";
+  friend bool operator==(const NodeName&, const NodeName&) = default;
+};
+
+/// "/wrist/plant" → {"/wrist", "plant"}; "plant" → {"/", "plant"}; nullopt-like empty
+/// name when `text` is not a ROS 2 node name (tokens of letters, digits and '_', not
+/// starting with a digit). `why` gets the reason.
+NodeName ros_node_name(const std::string& text, std::string* why);
 
 /// The layout of one message in a flat sample of doubles.
 struct Layout {
@@ -59,6 +80,7 @@ struct EndpointOptions {
   std::string topic;  ///< DDS topic name, "rt/…"
   Layout layout;
   QosOptions qos;
+  NodeName node;
   std::uint32_t queue = 64;  ///< slots of the ring between the block and the DDS thread
 };
 

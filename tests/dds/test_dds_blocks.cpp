@@ -4,16 +4,31 @@
 // (the waits below only bound how long delivery may take on a loaded machine).
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include "dds/codec.hpp"
 #include "dds/options.hpp"
+#include "dds/qos.hpp"
 #include "dds/reader.hpp"
+#include "dds/reception_gate.hpp"
 #include "dds/writer.hpp"
 #include "dds_test_support.hpp"
 #include "pneuma/testing/block_harness.hpp"
@@ -261,6 +276,235 @@ std::vector<std::string> own_udp_addresses() {
     if (inodes.count(inode) != 0) out.push_back(local.substr(0, local.find(':')));
   }
   return out;
+}
+
+TEST(DdsQos, KeepLastDepthIsThatOfRos2sDefaultProfile) {
+  const pneuma::dds::QosOptions o;
+  EXPECT_EQ(o.depth, 10);
+  EXPECT_EQ(pneuma::dds::writer_qos(o).history().depth, 10);
+  EXPECT_EQ(pneuma::dds::reader_qos(o).history().depth, 10);
+}
+
+// Ticks the publisher and the subscriber until a step of the subscriber has taken a sample,
+// refused one for its values, or faulted (10 s at most). Not on `received`: the listener
+// counts a sample as it puts it into the ring, so a step may see the count before the
+// sample.
+void exchange_until_handled(BlockHarness& pub, BlockHarness& sub) {
+  for (int i = 0; i < 1000 && sub.fault() == nullptr && sub.output("fresh") == 0 && sub.output("nonfinite") == 0; ++i) {
+    pub.tick();
+    sub.tick();
+    sleep_ms(10);
+  }
+}
+
+TEST(DdsBlocks, AnInfinityFromThePeerFaultsNamingTheElementAndTheTopic) {
+  const Params a = {{"message", "float64_array"}, {"topic", "/t/inf"}, {"size", "3"}};
+  BlockHarness pub("dds.publish", with(a, "22"));
+  Params sp = with(a, "22");
+  sp.insert({"stale", "0"});
+  BlockHarness sub("dds.subscribe", sp);  // on_nan: fault, the default
+  pub.fix("u", {1.0, std::numeric_limits<double>::infinity(), 3.0});
+  exchange_until_handled(pub, sub);
+  ASSERT_NE(sub.fault(), nullptr) << "the sample with +inf reached the outputs: y[1] = " << sub.output("y", 1);
+  EXPECT_NE(std::string(sub.fault()).find("+inf in y[1] of a sample on rt/t/inf"), std::string::npos) << sub.fault();
+  EXPECT_GE(sub.output("nonfinite"), 1);                        // several samples may come in one step
+  EXPECT_EQ(sub.outputs("y"), (std::vector<double>{0, 0, 0}));  // never the refused values
+}
+
+TEST(DdsBlocks, ANanInABoolArrayIsNotReadAsFalse) {
+  BlockHarness pub("dds.publish", with({{"message", "float64_array"}, {"topic", "/t/nanbool"}, {"size", "2"}}, "23"));
+  BlockHarness sub(
+      "dds.subscribe",
+      with({{"message", "float64_array"}, {"topic", "/t/nanbool"}, {"size", "2"}, {"element", "bool"}, {"stale", "0"}},
+           "23"));
+  pub.fix("u", {1.0, std::nan("")});
+  exchange_until_handled(pub, sub);
+  ASSERT_NE(sub.fault(), nullptr);
+  EXPECT_NE(std::string(sub.fault()).find("NaN in y[1]"), std::string::npos) << sub.fault();
+}
+
+TEST(DdsBlocks, OnNanHoldKeepsTheLastFiniteSampleAndCountsTheOthers) {
+  const Params a = {{"message", "joint_state"}, {"topic", "/t/hold"}, {"size", "2"}, {"effort", "true"}};
+  BlockHarness pub("dds.publish", with(a, "24"));
+  Params sp = with(a, "24");
+  sp.insert({"stale", "0"});
+  sp.insert({"on_nan", "hold"});
+  BlockHarness sub("dds.subscribe", sp);
+  pub.fix("position", {0.5, -0.5}).fix("effort", {1.0, 2.0});
+  exchange_until_handled(pub, sub);
+  ASSERT_EQ(sub.fault(), nullptr);
+  ASSERT_EQ(sub.outputs("position"), (std::vector<double>{0.5, -0.5}));
+  pub.fix("position", {0.25, 0.75}).fix("effort", {-std::numeric_limits<double>::infinity(), 2.0});
+  for (int i = 0; i < 1000 && sub.output("nonfinite") == 0; ++i) {
+    pub.tick();
+    sub.tick();
+    sleep_ms(10);
+  }
+  EXPECT_EQ(sub.fault(), nullptr);
+  EXPECT_GE(sub.output("nonfinite"), 1);
+  EXPECT_EQ(sub.outputs("position"), (std::vector<double>{0.5, -0.5}));  // the last finite sample
+  EXPECT_EQ(sub.outputs("effort"), (std::vector<double>{1.0, 2.0}));
+}
+
+TEST(DdsBlocks, OnNanPassOutputsTheValueAndCountsIt) {
+  const Params a = {{"message", "wrench_stamped"}, {"topic", "/t/pass"}};
+  BlockHarness pub("dds.publish", with(a, "25"));
+  Params sp = with(a, "25");
+  sp.insert({"stale", "0"});
+  sp.insert({"on_nan", "pass"});
+  BlockHarness sub("dds.subscribe", sp);
+  pub.fix("wrench", {1, 2, 3, std::nan(""), 5, 6});
+  exchange_until_handled(pub, sub);
+  EXPECT_EQ(sub.fault(), nullptr);  // the graph's own on_nan decides
+  EXPECT_TRUE(std::isnan(sub.output("wrench", 3)));
+  EXPECT_EQ(sub.output("wrench", 5), 6.0);
+  EXPECT_GE(sub.output("nonfinite"), 1);
+}
+
+TEST(DdsBlocks, LockstepPublisherWaitsForATransientLocalReaderAndSaysWhatItFound) {
+  // A free-running subscriber's reader is volatile: it would miss what the publisher wrote
+  // before it discovered the writer, so it is not the reader lockstep waits for.
+  const Params a = {{"message", "float64_array"}, {"topic", "/t/volatile"}, {"size", "1"}};
+  Params sp = with(a, "26");
+  sp.insert({"stale", "0"});
+  BlockHarness sub("dds.subscribe", sp);
+  sub.tick();
+  Params pp = with(a, "26");
+  pp.insert({"mode", "lockstep"});
+  pp.insert({"lockstep_timeout", "1s"});
+  BlockHarness pub("dds.publish", pp);
+  pub.fix("u", 1.0);
+  pub.tick();
+  ASSERT_NE(pub.fault(), nullptr) << "a lockstep publisher wrote to a volatile reader only";
+  const std::string why = pub.fault();
+  EXPECT_NE(why.find("0 of 1 transient-local reader(s) matched on rt/t/volatile"), std::string::npos) << why;
+  EXPECT_NE(why.find("1 other matched"), std::string::npos) << why;
+  EXPECT_EQ(pub.output("sent"), 0);
+}
+
+TEST(DdsBlocks, LockstepPublisherWaitsForAsManyReadersAsItIsTold) {
+  const Params a = {{"message", "float64_array"}, {"topic", "/t/two"}, {"size", "1"}, {"mode", "lockstep"}};
+  Params sp = with(a, "27");
+  sp.insert({"lockstep_timeout", "3s"});
+  BlockHarness sub("dds.subscribe", sp);
+  Params pp = with(a, "27");
+  pp.insert({"readers", "2"});
+  pp.insert({"lockstep_timeout", "1s"});
+  BlockHarness pub("dds.publish", pp);
+  pub.fix("u", 1.0);
+  std::thread t([&] { sub.tick(); });  // activates the reader, then waits (in vain) for tick 0
+  pub.tick();
+  t.join();
+  ASSERT_NE(pub.fault(), nullptr);
+  EXPECT_NE(std::string(pub.fault()).find(" of 2 transient-local reader(s) matched on rt/t/two"), std::string::npos)
+      << pub.fault();
+  EXPECT_NE(sub.fault(), nullptr);  // and the reader saw nothing
+}
+
+TEST(DdsBlocks, LockstepLosesNoTickWhenThePublisherRunsFarAhead) {
+  // The publisher's graph runs 300 ticks ahead before the subscriber's takes its second:
+  // more than the subscriber's ring (64). Every tick arrives, in order, stamped with its
+  // own time.
+  const Params a = {{"message", "joint_state"}, {"topic", "/t/ahead"}, {"size", "1"}, {"mode", "lockstep"}};
+  BlockHarness pub("dds.publish", with(a, "28"));
+  BlockHarness sub("dds.subscribe", with(a, "28"));
+  std::atomic<int> published{0};
+  std::thread t([&] {
+    for (int n = 0; n < 1000 && pub.fault() == nullptr; ++n) {
+      pub.fix("position", static_cast<double>(n));
+      pub.tick();
+      published.fetch_add(1);
+    }
+  });
+  sub.tick();  // activates the reader (the publisher waits for it) and takes tick 0
+  for (int i = 0; i < 6000 && published.load() < 300; ++i) sleep_ms(10);
+  ASSERT_GE(published.load(), 300);
+  for (int n = 1; n < 1000 && sub.fault() == nullptr; ++n) {
+    sub.tick();
+    ASSERT_EQ(sub.output("position"), static_cast<double>(n)) << "tick " << n;
+  }
+  t.join();
+  EXPECT_EQ(pub.fault(), nullptr) << pub.fault();
+  EXPECT_EQ(sub.fault(), nullptr) << sub.fault();
+  EXPECT_EQ(sub.output("received"), 1000);
+  EXPECT_EQ(sub.output("dropped"), 0);
+  EXPECT_DOUBLE_EQ(sub.output("stamp"), 0.999);
+}
+
+// What a UDP socket of a participant receives before the participant exists reaches it
+// once it does, in order; after that, at once.
+TEST(DdsLinks, WhatArrivesBeforeTheParticipantExistsIsHandedOnAfterwards) {
+  struct Recorder final : eprosima::fastdds::rtps::TransportReceiverInterface {
+    std::vector<std::string> got;
+    void OnDataReceived(const eprosima::fastrtps::rtps::octet* data, const uint32_t size,
+                        const pneuma::dds::ReceptionGate::Locator&,
+                        const pneuma::dds::ReceptionGate::Locator&) override {
+      got.emplace_back(reinterpret_cast<const char*>(data), size);
+    }
+  } r;
+  pneuma::dds::ReceptionGate gate;
+  const pneuma::dds::ReceptionGate::Locator local, remote;
+  auto put = [&](const std::string& text) {
+    gate.receive(&r, reinterpret_cast<const eprosima::fastrtps::rtps::octet*>(text.data()),
+                 static_cast<std::uint32_t>(text.size()), local, remote);
+  };
+  put("SPDP answer");
+  put("SEDP");
+  EXPECT_TRUE(r.got.empty());
+  gate.open();
+  EXPECT_EQ(r.got, (std::vector<std::string>{"SPDP answer", "SEDP"}));
+  put("DATA");
+  EXPECT_EQ(r.got.back(), "DATA");
+}
+
+// A participant of another process (here: another participant, in Fast DDS itself) that
+// announces an endpoint shows that it knows this participant: this participant then
+// announces its own endpoints to it again, instead of leaving a first announcement that
+// the other missed to Fast DDS's next discovery heartbeat, a second later.
+TEST(DdsLinks, EndpointsAreAnnouncedAgainToAParticipantThatShowsItKnowsThisOne) {
+  namespace fdds = eprosima::fastdds::dds;
+  pneuma::dds::EndpointOptions o;
+  o.participant.domain = 29;
+  o.participant.transport = pneuma::dds::Transport::udp;
+  o.topic = "rt/t/announced";
+  pneuma::dds::Writer writer(o);
+
+  struct Probe final : fdds::DomainParticipantListener {
+    std::atomic<int> discovered{0}, announced_again{0};
+    void on_publisher_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+      if (info.info.topicName().to_string() != "rt/t/announced") return;
+      if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::DISCOVERED_WRITER) ++discovered;
+      if (info.status == eprosima::fastrtps::rtps::WriterDiscoveryInfo::CHANGED_QOS_WRITER) ++announced_again;
+    }
+  } probe;
+  fdds::DomainParticipantQos q = fdds::PARTICIPANT_QOS_DEFAULT;
+  q.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.push_back("127.0.0.1");
+  // Fast DDS numbers the participants of a process on: after the earlier cases this one's
+  // ports are well past the first five, where a peer looks by default.
+  udp->maxInitialPeersRange = 200;
+  q.transport().user_transports.push_back(udp);
+  eprosima::fastrtps::rtps::Locator_t peer;
+  peer.kind = LOCATOR_KIND_UDPv4;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, "127.0.0.1");
+  q.wire_protocol().builtin.initialPeersList.push_back(peer);
+  q.wire_protocol().builtin.metatrafficMulticastLocatorList.clear();
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipant* p = factory->create_participant(29, q, &probe, fdds::StatusMask::none());
+  ASSERT_NE(p, nullptr);
+  // An endpoint of the probe, for this participant to discover.
+  const fdds::TypeSupport type = pneuma::dds::make_codec(pneuma::dds::Layout{})->type_support();
+  type.register_type(p);
+  fdds::Topic* topic = p->create_topic("rt/t/probe", type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::Subscriber* sub = p->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  ASSERT_NE(sub->create_datareader(topic, fdds::DATAREADER_QOS_DEFAULT), nullptr);
+  for (int i = 0; i < 3000 && probe.announced_again.load() == 0; ++i) sleep_ms(10);
+  EXPECT_GE(probe.discovered.load(), 1);
+  EXPECT_GE(probe.announced_again.load(), 1) << "the writer was announced once only";
+  p->delete_contained_entities();
+  factory->delete_participant(p);
 }
 
 TEST(DdsLinks, UdpStaysOnTheLoopbackInterface) {
