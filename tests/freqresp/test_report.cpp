@@ -2,6 +2,8 @@
 // and the gnuplot script, run through gnuplot when it is installed.
 #include <gtest/gtest.h>
 
+#include "graph_fixture.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -119,7 +121,7 @@ TEST(Report, GnuplotScriptDrawsThreePanelsOnALogAxis) {
     return 40.0 * std::exp(-j * w * 0.0205) / (j * w);
   });
   const fr::NamedResponse named[] = {{"L", &l}, {"L_model", &model}};
-  const std::filesystem::path dir = std::filesystem::current_path() / "report_test_output";
+  const std::filesystem::path dir = pneuma::testing::scratch_dir("freqresp_report");
   std::filesystem::create_directories(dir);
   fr::write_bode_csv(dir / "bode.csv", named);
   fr::write_gnuplot_script(dir / "bode.gp", dir / "bode.csv", dir / "bode.png", named);
