@@ -284,12 +284,17 @@ void read_swaps(const YNode& n, GraphSpec& g, Diagnostics& diags) {
     }
     if (block == nullptr || !block->is_scalar()) diags.error(block ? block->loc : e.loc, "a swap needs 'block: NAME'");
     else s.block = block->scalar;
-    if (const YNode* t = e.find("type")) s.type = t->scalar;
+    if (const YNode* t = e.find("type")) {
+      if (t->is_scalar()) s.type = t->scalar;
+      else diags.error(t->loc, "a swap's 'type' expects LIBRARY.TYPE (e.g. basic.gain), found " + std::string(t->type_name()));
+    }
     if (const YNode* p = e.find("params")) {
       if (!p->is_map()) diags.error(p->loc, "swap 'params' expects a map");
       else s.params = *p;
     }
-    if (const YNode* l = e.find("library")) {
+    if (const YNode* l = e.find("library"); l != nullptr && !l->is_scalar()) {
+      diags.error(l->loc, "a swap's 'library' expects a file name, found " + std::string(l->type_name()));
+    } else if (l != nullptr) {
       fs::path p(l->scalar);
       s.library = p.is_relative() && !g.dir.empty() ? (fs::path(g.dir) / p).string() : p.string();
     }
@@ -353,6 +358,10 @@ GraphSpec interpret(YNode root, GraphSpec g, const LoadOptions& opts, Diagnostic
     if (!pp->is_seq()) diags.error(pp->loc, "'plugin_paths' expects a list of folders");
     else
       for (const auto& e : pp->seq) {
+        if (!e.is_scalar()) {
+          diags.error(e.loc, "'plugin_paths' entries are folder names, found " + std::string(e.type_name()));
+          continue;
+        }
         fs::path p(e.scalar);
         g.plugin_paths.push_back(p.is_relative() && !g.dir.empty() ? (fs::path(g.dir) / p).string() : p.string());
       }
