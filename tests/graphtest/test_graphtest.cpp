@@ -255,6 +255,22 @@ TEST(GraphTest, MatrixExpandsIntoNamedCases) {
   EXPECT_EQ(r[1].outcomes[0].measured, "never");
 }
 
+// Each case holds its own copy of the expectations: a matrix is bounded by what its cases
+// hold in all, not only by their count (10 000 cases of 30 expectations are refused before
+// they are made).
+TEST(GraphTest, AMatrixIsBoundedByWhatItsCasesHoldNotOnlyByTheirCount) {
+  std::string values;
+  for (int i = 0; i < 100; ++i) values += (i ? ", " : "") + std::to_string(i);
+  std::string text = "matrix: {u.final: [" + values + "], u.initial: [" + values + "]}\nexpect:\n";
+  for (int i = 0; i < 30; ++i) text += "  - {no_fault: true}\n";
+  const std::string f = bad_file();
+  const std::string e = errors_of(text);
+  EXPECT_NE(e.find(f + ":2:9: error: 'matrix' expands to 10000 cases of 33 expectations and overrides each, more than "
+                       "200000 in all; split the test file"),
+            std::string::npos)
+      << e;
+}
+
 TEST(SignalStats, ErrorOverAMaskAndSettleIndex) {
   using namespace pneuma::stats;
   const std::vector<double> x{1, 2, 4, std::nan("")}, ref{1, 1, 1, 1};

@@ -29,6 +29,10 @@ constexpr KindInfo kKinds[] = {{Kind::max, "max"},
                                {Kind::not_tripped, "not_tripped"},
                                {Kind::swap, "swap"}};
 constexpr std::size_t kMaxCases = 10000;  ///< cases one test file may expand to
+/// What the expanded cases of a file hold in all, each case its own copy: its expectations,
+/// overrides and golden signals and tolerances (a 4 KB file of 10 000 cases of 170
+/// expectations took half a gigabyte before this bound).
+constexpr std::size_t kMaxCaseEntries = 200000;
 constexpr const char* kKindList = "max, min, abs, rms_error, max_error, settle, no_fault, tripped, not_tripped, swap";
 
 std::optional<double> number(const YNode& n, const std::string& what, Diagnostics& d) {
@@ -304,6 +308,15 @@ std::vector<TestCase> read_test_file(const std::string& path, Diagnostics& d) {
         }
         if (cases.size() * vals.seq.size() > kMaxCases) {  // each case is a run: refuse, do not hang
           d.error(m->loc, "'matrix' expands to more than " + std::to_string(kMaxCases) + " cases; split the test file");
+          break;
+        }
+        // each case is a copy too: refuse what would not fit in memory, before it is made
+        const std::size_t per_case = 1 + base.expect.size() + base.sets.size() + m->map.size() +
+                                     base.golden.signals.size() + base.golden.tolerance.size();
+        if (cases.size() * vals.seq.size() * per_case > kMaxCaseEntries) {
+          d.error(m->loc, "'matrix' expands to " + std::to_string(cases.size() * vals.seq.size()) + " cases of " +
+                              std::to_string(per_case) + " expectations and overrides each, more than " +
+                              std::to_string(kMaxCaseEntries) + " in all; split the test file");
           break;
         }
         std::vector<TestCase> next;
