@@ -16,6 +16,9 @@ std::vector<std::string> needed_columns(const DataOptions& o) {
 }
 
 Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::size_t min_samples) {
+  if (!(o.time_scale > 0.0 && std::isfinite(o.time_scale)))
+    throw InputError(located(table.file, 0, 0, "the time column's scale is " + format_number(o.time_scale, 9) +
+                                                   ": it must be a positive number of seconds per unit"));
   Experiment e;
   e.file = table.file;
   const auto& tcol = table.column(o.time_column);
@@ -55,7 +58,17 @@ Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::siz
     for (double& x : v) x = ch.scale * x + ch.offset;
   }
   if (o.resample_s > 0.0) {
-    const std::size_t m = static_cast<std::size_t>(std::floor((t.back() - t.front()) / o.resample_s + 1e-9)) + 1;
+    // counted in double first: a period far below the record's step asks for more samples
+    // than memory holds (1 ns over a second is a billion) or than a size_t counts (1e-300 s)
+    const double count = std::floor((t.back() - t.front()) / o.resample_s + 1e-9) + 1.0;
+    const double most = kMaxUpsampling * static_cast<double>(n);
+    if (!(count <= most))
+      throw InputError(located(table.file, 0, 0, "resampling at " + format_number(o.resample_s, 9) + " s gives " +
+                                                     format_number(count, 3) + " samples of " + std::to_string(n) +
+                                                     "; at most " + format_number(most, 9) + " (" +
+                                                     format_number(kMaxUpsampling, 9) +
+                                                     " per sample of the record): give a longer period"));
+    const auto m = static_cast<std::size_t>(count);
     if (m < min_samples)
       throw InputError(located(table.file, 0, 0, "resampling at " + format_number(o.resample_s, 9) + " s leaves " +
                                                      std::to_string(m) + " samples; at least " +

@@ -126,6 +126,11 @@ void read_columns(const Reader& rd, const YNode& v, Job& job) {
       continue;
     }
     if (role == "t") {
+      if (!(ch.scale > 0.0)) {  // time would stand still or run backwards
+        rd.fail(spec, "column 't': the scale must be positive (seconds per unit of the column, e.g. ms), not " +
+                          format_number(ch.scale, 9));
+        continue;
+      }
       job.data.time_column = ch.column;
       job.data.time_scale = ch.scale;
     } else {

@@ -7,6 +7,7 @@
 // becomes an experiment as run_job makes it before fitting: the columns it names, scaled,
 // cut to its time range, checked, resampled and filtered. The fit itself (Ceres) is not
 // fuzzed: its input is what make_experiment returns.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -62,6 +63,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const CsvTable table = read_csv(f, {.needed = ident::needed_columns(job.data)});
       const ident::Experiment e = ident::make_experiment(table, job.data);
       if (e.size() < 10) fuzz::finding("an experiment of fewer samples than the fit needs");
+      if (!(e.dt > 0.0 && std::isfinite(e.dt))) fuzz::finding("an experiment whose sample period is not positive");
       fuzz::note(f + ": an experiment of " + std::to_string(e.size()) + " samples");
       for (const auto& [role, v] : e.signal)
         if (v.size() != e.size()) fuzz::finding("signal '" + role + "' is not as long as the time");

@@ -237,6 +237,24 @@ TEST(IdentCli, AJobFileReportsEveryErrorAtOnce) {
     EXPECT_NE(r.out.find(f + e), std::string::npos) << e << "\n" << r.out;
 }
 
+// A time column scaled by zero or a negative number would make time stand still or run
+// backwards: refused at the column, as any other bad value of the job file.
+TEST(IdentCli, AJobFilesTimeScaleMustBePositive) {
+  const fs::path d = scratch("timescale");
+  const std::string f = (d / "job.yaml").string();
+  for (const std::string scale : {"0", "-1ms"}) {
+    std::ofstream(f) << "model: linear\nfiles: [a.csv]\ncolumns: {t: {column: time, scale: " << scale << "}, x: a}\n";
+    pneuma::ident::Job job;
+    try {
+      pneuma::ident::read_job_file(f, job);
+      ADD_FAILURE() << "scale " << scale << " was accepted";
+    } catch (const pneuma::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(f + ":3:14: error: column 't': the scale must be positive"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // identify reads its logs with pneuma's log reader: an MCAP record fits as its CSV does.
 TEST(IdentCli, AnMcapLogFitsExactlyAsItsCsv) {
   const fs::path d = scratch("mcap");

@@ -71,6 +71,31 @@ TEST(IdentCsv, TimeRangeAndResampling) {
   }
 }
 
+TEST(IdentCsv, ResamplingFarBelowTheRecordsStepIsRefusedBeforeAnyAllocation) {
+  DataOptions o;
+  o.channels["x"] = {"a.x", 1.0, 0.0};
+  const std::string csv = "t,a.x\n0,0\n0.001,1\n0.002,2\n";
+  o.resample_s = 1e-9;  // two million samples of three
+  EXPECT_EQ(error_of(csv, o),
+            "log.csv: error: resampling at 1e-09 s gives 2e+06 samples of 3; at most 3000 (1000 per sample of the "
+            "record): give a longer period");
+  o.resample_s = 1e-300;  // more than a size_t counts
+  EXPECT_NE(error_of(csv, o).find("log.csv: error: resampling at 1e-300 s gives 2e+297 samples of 3"), std::string::npos)
+      << error_of(csv, o);
+  o.resample_s = 0.002 / 2999;  // the most there may be
+  EXPECT_EQ(make_experiment(parse_csv(csv, "log.csv"), o, 3).size(), 3000u);
+}
+
+TEST(IdentCsv, ATimeScaleThatIsNotPositiveIsRefused) {
+  DataOptions o;
+  o.channels["x"] = {"a.x", 1.0, 0.0};
+  const std::string csv = "t,a.x\n0,0\n0.001,1\n0.002,2\n";
+  o.time_scale = 0.0;  // every sample at t = 0: a sample period of 0
+  EXPECT_EQ(error_of(csv, o), "log.csv: error: the time column's scale is 0: it must be a positive number of seconds per unit");
+  o.time_scale = -1.0;
+  EXPECT_EQ(error_of(csv, o), "log.csv: error: the time column's scale is -1: it must be a positive number of seconds per unit");
+}
+
 TEST(IdentFilters, SavitzkyGolayIsExactOnCubics) {
   std::vector<double> y(101);
   const double dt = 0.01;

@@ -38,9 +38,13 @@ struct Experiment {
   const std::vector<double>& at(const std::string& role) const { return signal.at(role); }
 };
 
+/// Resampling makes at most this many samples per sample of the record in the range.
+inline constexpr double kMaxUpsampling = 1000.0;
+
 /// The columns `o` names, out of `table`. InputError (FILE:LINE:COL) on a missing column,
 /// a time that does not increase, an irregular step (unless resampling), fewer than
-/// `min_samples` samples in the range.
+/// `min_samples` samples in the range, a resampling period that would make more than
+/// kMaxUpsampling samples per sample, a time scale that is not positive.
 Experiment make_experiment(const CsvTable& table, const DataOptions& o, std::size_t min_samples = 10);
 
 /// The columns of `o` that a table must have.
