@@ -10,6 +10,7 @@
 #include "pneuma/analysis/freqresp/periodic.hpp"
 #include "pneuma/analysis/freqresp/report.hpp"
 #include "pneuma/base/json.hpp"
+#include "pneuma/base/text.hpp"
 #include "pneuma/analysis/freqresp/sine_correlation.hpp"
 #include "pneuma/analysis/simulate.hpp"
 #include "pneuma/runtime/graph.hpp"
@@ -18,12 +19,6 @@
 namespace pneuma::analysis {
 
 namespace {
-
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 std::string unused_name(const GraphSpec& s, const std::string& base) {
   for (int i = 0;; ++i) {
@@ -50,10 +45,10 @@ struct Planned {
 Planned plan_excitation(const FreqRespOptions& o, double T) {
   const double nyquist = 0.5 / T;
   if (!(o.f_min_hz > 0.0 && o.f_min_hz < o.f_max_hz && o.f_max_hz < nyquist))
-    throw std::invalid_argument("--band " + num(o.f_min_hz) + ":" + num(o.f_max_hz) +
-                                " Hz: expected 0 < f_min < f_max < Nyquist = " + num(nyquist) + " Hz (tick " + num(T) + " s)");
+    throw std::invalid_argument("--band " + format_shortest(o.f_min_hz) + ":" + format_shortest(o.f_max_hz) +
+                                " Hz: expected 0 < f_min < f_max < Nyquist = " + format_shortest(nyquist) + " Hz (tick " + format_shortest(T) + " s)");
   if (!(o.amplitude > 0.0 && std::isfinite(o.amplitude)))
-    throw std::invalid_argument("--amplitude " + num(o.amplitude) + ": expected a positive number (the peak of the injection)");
+    throw std::invalid_argument("--amplitude " + format_shortest(o.amplitude) + ": expected a positive number (the peak of the injection)");
   if (o.lines < 1) throw std::invalid_argument("--lines: expected at least 1");
   if (o.excitation == "multisine") {
     MultisineSpec s;
@@ -65,8 +60,8 @@ Planned plan_excitation(const FreqRespOptions& o, double T) {
     s.periods = o.periods;
     s.settle_periods = 1;
     s.crest_iterations = 100;
-    const std::string p = "{f_min: " + num(s.f_min_hz) + ", f_max: " + num(s.f_max_hz) + ", lines: " + std::to_string(s.lines) +
-                          ", period_samples: " + std::to_string(s.period_samples) + ", amplitude: " + num(s.amplitude) +
+    const std::string p = "{f_min: " + format_shortest(s.f_min_hz) + ", f_max: " + format_shortest(s.f_max_hz) + ", lines: " + std::to_string(s.lines) +
+                          ", period_samples: " + std::to_string(s.period_samples) + ", amplitude: " + format_shortest(s.amplitude) +
                           ", periods: " + std::to_string(s.periods) + ", settle_periods: 1, crest_iterations: 100";
     return {Excitation(Multisine(s, T)), "multisine", p};
   }
@@ -79,8 +74,8 @@ Planned plan_excitation(const FreqRespOptions& o, double T) {
     s.rest_s = 0.0;
     s.repeats = o.periods + 1;
     s.settle_blocks = 1;
-    const std::string p = "{f_min: " + num(s.f_min_hz) + ", f_max: " + num(s.f_max_hz) + ", duration: " + num(s.duration_s) +
-                          ", amplitude: " + num(s.amplitude) + ", rest: 0, repeats: " + std::to_string(s.repeats) +
+    const std::string p = "{f_min: " + format_shortest(s.f_min_hz) + ", f_max: " + format_shortest(s.f_max_hz) + ", duration: " + format_shortest(s.duration_s) +
+                          ", amplitude: " + format_shortest(s.amplitude) + ", rest: 0, repeats: " + std::to_string(s.repeats) +
                           ", settle_blocks: 1";
     return {Excitation(LogChirp(s, T)), "log_chirp", p};
   }
@@ -94,8 +89,8 @@ Planned plan_excitation(const FreqRespOptions& o, double T) {
     s.settle_s = 1.0;
     s.cycles = 10;
     std::string fs;
-    for (double f : s.f_hz) fs += (fs.empty() ? "" : ", ") + num(f);
-    const std::string p = "{frequencies: [" + fs + "], amplitude: " + num(s.amplitude) + ", settle: 1, cycles: 10";
+    for (double f : s.f_hz) fs += (fs.empty() ? "" : ", ") + format_shortest(f);
+    const std::string p = "{frequencies: [" + fs + "], amplitude: " + format_shortest(s.amplitude) + ", settle: 1, cycles: 10";
     return {Excitation(SteppedSine(s, T)), "stepped_sine", p};
   }
   throw std::invalid_argument("--excitation '" + o.excitation + "': expected multisine, log_chirp or stepped_sine");
@@ -130,9 +125,7 @@ const YNode* injected_input(const GraphSpec& s, const std::string& inject, std::
   throw GraphError(std::move(d));
 }
 
-std::span<const double> tail(const std::vector<double>& x, std::size_t from) {
-  return std::span<const double>(x).subspan(std::min(from, x.size()));
-}
+std::span<const double> tail(std::span<const double> x, std::size_t from) { return x.subspan(std::min(from, x.size())); }
 
 }  // namespace
 
@@ -157,7 +150,7 @@ FreqRespResult measure_freqresp(const FreqRespOptions& o) {
   const bool constant = !source.empty() && end != nullptr && *end == '\0';
   FreqRespResult r;
   r.sets = {"blocks." + exc + ".type=excitation." + plan.kind,
-            "blocks." + exc + ".params=" + plan.params + ", start: " + num(static_cast<double>(start) * T) + "}",
+            "blocks." + exc + ".params=" + plan.params + ", start: " + format_shortest(static_cast<double>(start) * T) + "}",
             "blocks." + sum + ".type=basic.sum",
             "blocks." + sum + ".inputs={u1: " + source + ", u2: " + exc + ".y}",
             "blocks." + block + ".inputs." + port + "=" + sum + ".y"};
@@ -177,13 +170,10 @@ FreqRespResult measure_freqresp(const FreqRespOptions& o) {
   r.reason = run.result.reason;
   if (r.faulted && run.result.ticks < static_cast<std::int64_t>(n))
     throw std::runtime_error("the run stopped before the record ended: " + r.reason);
-  std::vector<std::vector<double>> x;
-  for (auto& c : run.sink->cols) {
-    std::vector<double> v(c.real.begin(), c.real.begin() + static_cast<std::ptrdiff_t>(std::min(c.real.size(), n)));
-    x.push_back(std::move(v));
-  }
-  const auto& dv = x[0];
-  const auto& vv = x[1];
+  std::vector<std::span<const double>> x;  // the record's n samples of each column, where the sink holds them
+  for (const auto& c : run.sink->cols) x.push_back(std::span<const double>(c.real).first(std::min(c.real.size(), n)));
+  const auto dv = x[0];
+  const auto vv = x[1];
   const std::size_t first_measured = constant ? 2 : 3;
   r.excitation = describe(plan.excitation);
   auto add = [&](std::string name, FrequencyResponse fr, bool closed) {

@@ -156,7 +156,7 @@ int cmd_freqresp(const Args& args) {
     if (c.bandwidth) {
       std::cout << "  " << c.name << ": ";
       if (c.bandwidth->f_hz)
-        std::cout << "-3 dB bandwidth " << fmt(2 * 3.14159265358979323846 * *c.bandwidth->f_hz) << " rad/s ("
+        std::cout << "-3 dB bandwidth " << fmt(*c.bandwidth->omega_rad_s()) << " rad/s ("
                   << fmt(*c.bandwidth->f_hz) << " Hz)";
       else
         std::cout << c.bandwidth->note;

@@ -237,9 +237,11 @@ void Server::Impl::accept() {
     }
     if (!ec && open >= budget) {  // answered at once, before it costs a session
       ++counts.over_budget;
-      static const std::string busy =
-          "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: 21\r\n"
-          "Connection: close\r\n\r\ntoo many connections\n";
+      static const std::string busy = [] {
+        const std::string body = "too many connections\n";
+        return "HTTP/1.1 503 Service Unavailable\r\nContent-Type: text/plain\r\nContent-Length: " +
+               std::to_string(body.size()) + "\r\nConnection: close\r\n\r\n" + body;
+      }();
       [[maybe_unused]] const auto n = ::send(s.native_handle(), busy.data(), busy.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
       beast::error_code ignore;
       s.close(ignore);
