@@ -24,8 +24,8 @@ using Clock = std::chrono::steady_clock;
 
 std::string graph_text() { return "tick: 1ms\nblocks:\n  s: {type: basic.step}\n  g: {type: basic.gain, inputs: {u: s.y}}\n"; }
 
-int connect_to(const std::string& path) {
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+// Connects `fd`, a socket of its own, to the control socket at `path`: -1 if it cannot.
+int connect_socket(int fd, const std::string& path) {
   sockaddr_un a{};
   a.sun_family = AF_UNIX;
   std::strncpy(a.sun_path, path.c_str(), sizeof a.sun_path - 1);
@@ -35,6 +35,8 @@ int connect_to(const std::string& path) {
   }
   return fd;
 }
+
+int connect_to(const std::string& path) { return connect_socket(::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0), path); }
 
 std::string ask(int fd, const std::string& line) {
   const std::string l = line + "\n";
@@ -71,12 +73,15 @@ TEST(Listeners, TheControlSocketPausesAcceptingWhenOutOfDescriptorsAndServesTheW
   auto g = pneuma::testing::load_yaml(graph_text());
   pneuma::ControlServer server(*g, sock);
   server.start();
-  std::vector<int> waiting;  // connected (in the listen queue) before the descriptors run out
-  for (int i = 0; i < 4; ++i) waiting.push_back(connect_to(sock));
+  // The clients' sockets are made first; they connect once the descriptors have run out, so
+  // that the server cannot have accepted them before.
+  std::vector<int> waiting;
+  for (int i = 0; i < 4; ++i) waiting.push_back(::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0));
   for (int fd : waiting) ASSERT_GE(fd, 0);
   const auto t0 = Clock::now();
   {
     pneuma::testing::DescriptorLimit out_of_descriptors;
+    for (int fd : waiting) ASSERT_EQ(connect_socket(fd, sock), fd);
     const auto deadline = Clock::now() + std::chrono::seconds(60);
     while (pauses(server) < 3 && Clock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

@@ -37,8 +37,9 @@ class LiveServer : public ::testing::Test {
   void TearDown() override {
     if (server_) server_->stop();
   }
-  int connect_tcp() const {
-    const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  int connect_tcp() const { return connect_tcp(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0)); }
+  // Connects `fd`, a socket of its own, to the server: -1 if it cannot.
+  int connect_tcp(int fd) const {
     sockaddr_in a{};
     a.sin_family = AF_INET;
     a.sin_port = htons(server_->port());
@@ -121,12 +122,15 @@ TEST_F(LiveServer, ConnectionsOverTheBudgetAreAnswered503AtOnce) {
 }
 
 TEST_F(LiveServer, AcceptingPausesWhenOutOfDescriptorsAndTheWaitingAreServedLater) {
-  std::vector<int> waiting;  // connected (in the listen queue) before the descriptors run out
-  for (int i = 0; i < 4; ++i) waiting.push_back(connect_tcp());
+  // The clients' sockets are made first; they connect once the descriptors have run out, so
+  // that the server cannot have accepted them before.
+  std::vector<int> waiting;
+  for (int i = 0; i < 4; ++i) waiting.push_back(::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0));
   for (int fd : waiting) ASSERT_GE(fd, 0);
   const auto t0 = Clock::now();
   {
     pneuma::testing::DescriptorLimit out_of_descriptors;
+    for (int fd : waiting) ASSERT_EQ(connect_tcp(fd), fd);
     const auto deadline = Clock::now() + std::chrono::seconds(60);
     while (server_->stats().accept_pauses < 3 && Clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));

@@ -3,6 +3,7 @@
 // with EMFILE; the limit comes back when it goes.
 #pragma once
 
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -12,8 +13,8 @@ class DescriptorLimit {
  public:
   DescriptorLimit() {
     ::getrlimit(RLIMIT_NOFILE, &saved_);
-    const int lowest = ::dup(0);  // the lowest free number
-    ::close(lowest);
+    int lowest = 0;  // the lowest free number (stdin may be closed, so not dup(0))
+    while (::fcntl(lowest, F_GETFD) != -1) ++lowest;
     rlimit r = saved_;
     r.rlim_cur = static_cast<rlim_t>(lowest);
     ::setrlimit(RLIMIT_NOFILE, &r);
