@@ -3,7 +3,8 @@
 // per axis [s_X, s_Y] (DESIGN.md §4.10, from kinematics.forward); the contact acts
 // along one axis, the other passes x_r = x_p through.
 // Leaving contact (working mode): x_r returns to the plan at no more than exit_speed
-// (impedance/exit_blend.hpp).
+// (impedance/exit_blend.hpp); approaching a surface, x_r moves towards it at no more than
+// approach_speed where one may be (impedance/approach_guard.hpp).
 #pragma once
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "pneuma/block.hpp"
+#include "impedance/approach_guard.hpp"
 #include "impedance/exit_blend.hpp"
 #include "impedance/reference_law.hpp"
 #include "impedance/step_result.hpp"
@@ -23,6 +25,7 @@ struct ImpedancePorts {
   Output<double> x_r, dx, force_error;
   int axis = 1;
   ExitBlend exit;  ///< step_m = exit_speed · period; 0: x_r = x_p at once (mode paper)
+  ApproachGuard approach;  ///< speed 0: off (the default, and mode paper)
 
   void declare(Config& c) {
     c.input("x_p", x_p, {.size = 2, .unit = "m", .doc = "planned arc lengths [s_X, s_Y] (R θ_p)"});
@@ -34,10 +37,15 @@ struct ImpedancePorts {
     c.output("dx", dx, {.unit = "m", .doc = "position correction Δx' along the contact axis"});
     c.output("force_error", force_error, {.unit = "N", .doc = "F_e = F − F_r"});
     c.state("exit_blend", exit.state, "x_r − x_p after contact (m), in contact last tick, x_r last tick (m)");
+    c.state("approach", approach.state,
+            "x_r last tick (m), a contact point is known, where the last contact began (m), in contact last tick, started");
   }
-  void reset() noexcept { exit.reset(); }
+  void reset() noexcept {
+    exit.reset();
+    approach.reset();
+  }
   void write(const StepResult& r, bool in_contact) noexcept {
-    const double xr = exit.apply(r.x_r, in_contact);
+    const double xr = approach.apply(exit.apply(r.x_r, in_contact), x[axis], in_contact);
     x_r[0] = x_p[0];
     x_r[1] = x_p[1];
     x_r[axis] = xr;
@@ -65,6 +73,20 @@ inline ImpedanceSettings read_settings(Config& c, ImpedancePorts& ports, const c
   const double exit_speed = c.real("exit_speed", {.def = 0.01, .unit = "m/s", .min = 0.0, .max = 10.0,
                                                   .doc = "working: how fast x_r may return to the plan after contact (0: at once)"});
   ports.exit.step_m = s.mode == Mode::working ? exit_speed * c.period_s() : 0.0;
+  const double approach_speed = c.real(
+      "approach_speed", {.def = 0.0, .unit = "m/s", .min = 0.0, .max = 10.0,
+                         .doc = "working: how fast x_r may move towards a surface where one may be (0: off); the impact "
+                                "over the quasi-static force is about approach_speed·√(k μ) (DESIGN.md §7)"});
+  ports.approach.zone_m = c.real("approach_zone", {.def = 0.005, .unit = "m", .min = 0.0, .max = 1.0,
+                                                   .doc = "after a contact: within this distance of where it began, "
+                                                          "x_r approaches at approach_speed"});
+  ports.approach.decel_m_s2 = c.real(
+      "approach_deceleration", {.def = 1.0, .unit = "m/s^2", .min = 0.0, .max = 1e3,
+                                .doc = "after a contact: outside the zone, x_r approaches at no more than "
+                                       "√(approach_speed² + 2 a d), d the distance to the zone (0: unbounded)"});
+  ports.approach.speed_m_s = s.mode == Mode::working ? approach_speed : 0.0;
+  ports.approach.period_s = c.period_s();
+  ports.approach.direction = s.direction;
   s.length_scale = c.choice("length_unit", {.def = default_unit, .choices = {"m", "mm"},
                                             .doc = "length unit of the internal arithmetic (ports stay SI)"}) == "mm"
                        ? 1000.0

@@ -3,7 +3,7 @@
 # tests across plugins (blocks + plant).
 pneuma_add_test(test_control
   SOURCES test_lyapunov.cpp test_hammerstein_law.cpp test_adaptive_law.cpp test_impedance.cpp
-          test_judger.cpp
+          test_judger.cpp test_approach_guard.cpp
   LIBS pneuma_impedance_model
   LABELS control)
 
@@ -31,7 +31,7 @@ if(TARGET pneuma_plant AND TARGET pneuma_sensors)
   pneuma_add_test(test_control_noise SOURCES test_graph_noise.cpp LIBS pneuma_test_support LABELS control graph)
 endif()
 if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm AND TARGET pneuma_pneumatic)
-  pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp test_graph_wrist_contact.cpp
+  pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp test_graph_wrist_contact.cpp test_graph_wrist_approach.cpp
     LIBS pneuma_test_support pneuma_analysis LABELS control graph slow)
 endif()
 
