@@ -13,7 +13,7 @@
 // braid_friction, since a friction that vanishes at contact must not be over-compensated.
 // p_ref is m1 … m4 (muscle 2 raises θ_X, muscle 4 raises θ_Y).
 #include <algorithm>
-#include <numbers>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -25,8 +25,6 @@
 namespace pneuma::pneumatic {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 PidGains read_gains(Config& c, const std::string& suffix, const std::string& when, const PidGains& def) {
   PidGains g;
