@@ -38,8 +38,9 @@ blocks:
     inputs: {theta_ref: ik.theta, theta: angle.theta, contact: judge.contact}
   preg:
     type: pneumatic.pressure
-    params: {valve_delay: 10ms, min_pulse: 3ms, deadband: 2.5kPa}
-    inputs: {p_ref: ang.p_ref, p: psens.pressure}
+    # in contact a narrower band: 2.5 kPa would be a force error of ±0.4 N on the fixed object
+    params: {valve_delay: 10ms, min_pulse: 3ms, deadband: 2.5kPa, deadband_contact: 0.5kPa}
+    inputs: {p_ref: ang.p_ref, p: psens.pressure, contact: judge.contact}
   sup:
     type: safety.supervisor
     params: {force_limit: 30N, theta_min: [-35deg, -35deg], theta_max: [35deg, 35deg], safe_state: exhaust}

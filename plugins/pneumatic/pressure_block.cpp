@@ -6,7 +6,10 @@
 // or a reference or measurement that is not finite, puts them in the safe state. p is
 // sensors.pressure's or rig.serial's gauge pressure. The predictor's chamber and valve
 // parameters are nominal, not the plant's: the default volume is the default muscle at
-// 10 % contraction plus 5 cm³. A pulse counts as two switches.
+// 10 % contraction plus 5 cm³. A pulse counts as two switches. In contact (the judger's
+// flag) the band is deadband_contact: the contact force follows the pressures at the
+// environment's stiffness, so the free-space band would be a force error of its own,
+// while a held contact asks for few corrections (DESIGN.md §7, the floor).
 #include <cmath>
 
 #include "blocks.hpp"
@@ -30,6 +33,8 @@ class PressureBlock final : public Block {
                                     .doc = "nominal chamber volume (muscle + dead volume)"});
     p.deadband_pa = c.real("deadband", {.def = p.deadband_pa, .unit = "Pa", .min = 0.0, .max = 1e5,
                                         .doc = "error below which the valves hold"});
+    deadband_contact_ = c.real("deadband_contact", {.def = p.deadband_pa, .unit = "Pa", .min = 0.0, .max = 1e5,
+                                                    .doc = "the same while in contact (default: deadband)"});
     p.observer_gain =
         c.real("observer_gain",
                {.def = p.observer_gain, .max = 1.0, .above = 0.0, .doc = "weight of the measurement per tick"});
@@ -52,9 +57,11 @@ class PressureBlock final : public Block {
     p.delay_ticks = model::whole_periods(c, "valve_delay", delay);
     if (p.delay_ticks > ChamberRegulator::kMaxDelay) c.error("parameter 'valve_delay' must be at most 100 periods");
     if (p.min_pulse_ticks < 1) c.error("parameter 'min_pulse' must be at least one period of the block");
+    deadband_ = p.deadband_pa;
     for (auto& r : regulators_) r.configure(p);
     c.input("p_ref", p_ref_, {.size = 4, .unit = "Pa", .doc = "reference pressures m1 … m4, gauge"});
     c.input("p", p_, {.size = 4, .unit = "Pa", .doc = "measured pressures m1 … m4, gauge"});
+    c.input("contact", contact_, {.doc = "in contact (impedance.judger): selects deadband_contact"});
     out_.configure(c);
     c.output("estimate", estimate_, {.size = 4, .unit = "Pa", .doc = "observer's pressures, gauge"});
   }
@@ -65,12 +72,13 @@ class PressureBlock final : public Block {
   void step(const Tick&) override {
     if (out_.faulted()) return out_.write({});
     model::Valves v{};
+    const double band = *contact_ ? deadband_contact_ : deadband_;
     for (int i = 0; i < 4; ++i) {
       if (!std::isfinite(p_ref_[i]) || !std::isfinite(p_[i])) {
         fault("pneumatic.pressure: a reference or a measured pressure is not finite");
         return out_.enter_safe_state();
       }
-      const ValveMode m = regulators_[i].step(p_ref_[i], p_[i]);
+      const ValveMode m = regulators_[i].step(p_ref_[i], p_[i], band);
       v[2 * i] = m == ValveMode::fill;
       v[2 * i + 1] = m == ValveMode::vent;
       estimate_[i] = regulators_[i].estimate();
@@ -84,7 +92,9 @@ class PressureBlock final : public Block {
   std::array<ChamberRegulator, 4> regulators_;
   model::ValveOutputs out_;
   Input<double> p_ref_, p_;
+  Input<bool> contact_;
   Output<double> estimate_;
+  double deadband_ = 0.0, deadband_contact_ = 0.0;
 };
 
 }  // namespace

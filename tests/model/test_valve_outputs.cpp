@@ -23,7 +23,7 @@ const std::vector<Driver> kDrivers = {
     {"valve_pwm.pwm", [](BlockHarness& h) { h.fix("duty", {1, 0, 1, 0, 1, 0, 1, 0}); }},
     {"valve_pwm.modes", [](BlockHarness& h) { h.fix("command", {1, 1, 1, 1}); }},
     {"pneumatic.pressure",
-     [](BlockHarness& h) { h.fix("p_ref", {4e5, 4e5, 4e5, 4e5}).fix("p", {0.0, 0.0, 0.0, 0.0}); }},
+     [](BlockHarness& h) { h.fix("p_ref", {4e5, 4e5, 4e5, 4e5}).fix("p", {0.0, 0.0, 0.0, 0.0}).fix("contact", false); }},
 };
 
 TEST(ValveOutputs, EveryDriverLatchesItsSafeStateAndCountsTheSwitches) {

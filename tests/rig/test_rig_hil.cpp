@@ -82,7 +82,10 @@ void compare(const Case& c) {
   const HilRun h = pneuma::testing::run_file(
       c.hil, 8.0, sets({fr, "blocks.rig.params.hil_wander=0", std::string("blocks.rig.params.hil_env=") + c.env}));
   const HilRun s = pneuma::testing::run_file(
-      c.sim, 8.0, sets({fr, "blocks.wrist.params.env_wander_std=0", "log.signals=[plan.theta,wrist.force,ft.force]"}));
+      c.sim, 8.0, sets({fr, "blocks.wrist.params.env_wander_std=0", "log.signals=[plan.theta,wrist.force,ft.force]",
+                        // the rig's graphs keep the free-space pressure band in contact (their
+                        // transducers count 1.22 kPa): the same controller on both sides
+                        "preg.deadband_contact=2.5kPa"}));
   ASSERT_FALSE(h.result.faulted) << h.result.reason;
   const Figures ht = figures(h, "rig.hil_force", c.force_ref, 8.0), st = figures(s, "wrist.force", c.force_ref, 8.0);
   const Figures hm = figures(h, "ft.force", c.force_ref, 8.0), sm = figures(s, "ft.force", c.force_ref, 8.0);

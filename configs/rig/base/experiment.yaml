@@ -32,8 +32,10 @@ blocks:
     inputs: {theta_ref: ik.theta, theta: rig.theta, contact: judge.contact}
   preg:
     type: pneumatic.pressure
+    # the free-space band in contact too: the pressure transducers' count is 1.22 kPa
+    # (docs/hil.md), below which a band would hunt
     params: {valve_delay: 10ms, min_pulse: 3ms, deadband: 2.5kPa}
-    inputs: {p_ref: ang.p_ref, p: rig.pressure}
+    inputs: {p_ref: ang.p_ref, p: rig.pressure, contact: judge.contact}
   sup:
     type: safety.supervisor
     params: {force_limit: 30N, theta_min: [-35deg, -35deg], theta_max: [35deg, 35deg], safe_state: exhaust,

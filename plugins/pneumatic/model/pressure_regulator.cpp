@@ -36,7 +36,7 @@ ValveMode ChamberRegulator::commanded(int ticks_ago) const noexcept {
   return history_[static_cast<std::size_t>((head_ - ticks_ago % n + n) % n)];
 }
 
-ValveMode ChamberRegulator::step(double p_ref_gauge, double p_meas_gauge) noexcept {
+ValveMode ChamberRegulator::step(double p_ref_gauge, double p_meas_gauge, double deadband_pa) noexcept {
   const double atm = gas_.atmosphere_pa, t = p_.tick_s;
   const int d = p_.delay_ticks;
   const double p_meas = p_meas_gauge + atm;
@@ -77,8 +77,8 @@ ValveMode ChamberRegulator::step(double p_ref_gauge, double p_meas_gauge) noexce
         if (e > -0.5 * fall) next = ValveMode::hold;
         break;
       case ValveMode::hold:
-        if (rise > 0.0 && e > p_.deadband_pa + 0.5 * m * rise) next = ValveMode::fill;
-        else if (fall > 0.0 && e < -(p_.deadband_pa + 0.5 * m * fall)) next = ValveMode::vent;
+        if (rise > 0.0 && e > deadband_pa + 0.5 * m * rise) next = ValveMode::fill;
+        else if (fall > 0.0 && e < -(deadband_pa + 0.5 * m * fall)) next = ValveMode::vent;
         break;
     }
   }

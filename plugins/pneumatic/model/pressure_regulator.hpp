@@ -63,8 +63,10 @@ class ChamberRegulator {
 
   void configure(const RegulatorParams& p);
   void reset(double p_gauge);
-  /// One tick: the reference and the measurement in, the mode for the valves out.
-  ValveMode step(double p_ref_gauge, double p_meas_gauge) noexcept;
+  /// One tick: the reference and the measurement in, the mode for the valves out; the band
+  /// is `deadband_pa`, or the parameters' deadband.
+  ValveMode step(double p_ref_gauge, double p_meas_gauge, double deadband_pa) noexcept;
+  ValveMode step(double p_ref_gauge, double p_meas_gauge) noexcept { return step(p_ref_gauge, p_meas_gauge, p_.deadband_pa); }
   /// The observer's estimate (gauge) and the pressure predicted for the current command.
   double estimate() const noexcept { return p_hat_ - gas_.atmosphere_pa; }
   double predicted() const noexcept { return predicted_ - gas_.atmosphere_pa; }
