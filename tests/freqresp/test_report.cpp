@@ -132,6 +132,10 @@ TEST(Report, GnuplotScriptDrawsThreePanelsOnALogAxis) {
     EXPECT_NE(script.find(part), std::string::npos) << part;
   }
   EXPECT_EQ(script.find("using 1:10 "), std::string::npos);  // a model has no coherence to draw
+  // the page title is taken literally: a graph's file name has '_', enhanced text's subscript
+  const auto title = script.find("set multiplot layout 3,1 title ");
+  ASSERT_NE(title, std::string::npos);
+  EXPECT_NE(script.substr(title, script.find('\n', title) - title).find(" noenhanced"), std::string::npos);
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
   std::filesystem::remove(dir / "bode.png");
   ASSERT_EQ(std::system(("gnuplot '" + (dir / "bode.gp").string() + "'").c_str()), 0);

@@ -208,7 +208,7 @@ std::string gnuplot_script(const std::filesystem::path& csv_path, const std::fil
      << "set grid xtics mxtics ytics\n"
      << "set key top right\n"
      << "set lmargin 12\n"
-     << "set multiplot layout 3,1 title " << quoted(options.title) << "\n"
+     << "set multiplot layout 3,1 title " << quoted(options.title) << " noenhanced\n"  // file names have '_'
      << "set ylabel 'gain [dB]'\n"
      << panel(1, false) << "\n"
      << "set ylabel 'phase [deg]'\n"
