@@ -31,7 +31,7 @@ if(TARGET pneuma_plant AND TARGET pneuma_sensors)
   pneuma_add_test(test_control_noise SOURCES test_graph_noise.cpp LIBS pneuma_test_support LABELS control graph)
 endif()
 if(TARGET pneuma_plant AND TARGET pneuma_sensors AND TARGET pneuma_valve_pwm AND TARGET pneuma_pneumatic)
-  pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp test_graph_wrist_contact.cpp test_graph_wrist_approach.cpp test_graph_wrist_floor.cpp
+  pneuma_add_test(test_control_wrist SOURCES test_graph_wrist.cpp test_graph_wrist_contact.cpp test_graph_wrist_approach.cpp test_graph_wrist_floor.cpp test_graph_wrist_loop.cpp
     LIBS pneuma_test_support pneuma_analysis LABELS control graph slow)
 endif()
 
