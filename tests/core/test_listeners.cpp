@@ -38,9 +38,12 @@ int connect_socket(int fd, const std::string& path) {
 
 int connect_to(const std::string& path) { return connect_socket(::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0), path); }
 
+// The request, then everything the server sends until it closes. A server that answers
+// "busy" and closes at once may do so before the request is sent (the send then fails with
+// EPIPE): its line is read all the same.
 std::string ask(int fd, const std::string& line) {
   const std::string l = line + "\n";
-  if (::send(fd, l.data(), l.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(l.size())) return "";
+  [[maybe_unused]] const auto sent = ::send(fd, l.data(), l.size(), MSG_NOSIGNAL);
   std::string answer;
   char buf[4096];
   for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) answer.append(buf, static_cast<std::size_t>(n));
@@ -78,6 +81,16 @@ TEST(Listeners, TheControlSocketPausesAcceptingWhenOutOfDescriptorsAndServesTheW
   std::vector<int> waiting;
   for (int i = 0; i < 4; ++i) waiting.push_back(::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0));
   for (int fd : waiting) ASSERT_GE(fd, 0);
+  // One request served before the descriptors run out: UBSan's vptr check (the asan
+  // preset) reads /proc/self/maps the first time it meets a type, and without a descriptor
+  // calls the object invalid; so the server's thread and its paths have met theirs.
+  {
+    const int first = connect_to(sock);
+    ASSERT_GE(first, 0);
+    EXPECT_NE(ask(first, R"({"op": "status"})").find("\"ok\":true"), std::string::npos);
+    ::close(first);
+  }
+  ASSERT_EQ(pauses(server), 0u);
   const auto t0 = Clock::now();
   {
     pneuma::testing::DescriptorLimit out_of_descriptors;
@@ -110,7 +123,9 @@ TEST(Listeners, TheControlSocketAnswersBusyOverItsBudget) {
   while (answer.find("busy") == std::string::npos && Clock::now() < deadline) {
     std::vector<int> held;
     for (int i = 0; i < pneuma::ControlServer::kMaxClients; ++i) held.push_back(connect_to(sock));
-    for (int tries = 0; tries < 50 && server.status()["control_socket"]["over_budget"].get<std::uint64_t>() == 0; ++tries) {
+    const auto refused_before = server.status()["control_socket"]["over_budget"].get<std::uint64_t>();
+    for (int tries = 0;
+         tries < 50 && server.status()["control_socket"]["over_budget"].get<std::uint64_t>() == refused_before; ++tries) {
       const int extra = connect_to(sock);
       ASSERT_GE(extra, 0);
       answer = ask(extra, R"({"op": "status"})");
