@@ -266,7 +266,7 @@ TEST(GraphTest, AMatrixIsBoundedByWhatItsCasesHoldNotOnlyByTheirCount) {
   const std::string f = bad_file();
   const std::string e = errors_of(text);
   EXPECT_NE(e.find(f + ":2:9: error: 'matrix' expands to 10000 cases of 33 expectations and overrides each, more than "
-                       "200000 in all; split the test file"),
+                       "50000 in all; split the test file"),
             std::string::npos)
       << e;
 }

@@ -31,8 +31,9 @@ constexpr KindInfo kKinds[] = {{Kind::max, "max"},
 constexpr std::size_t kMaxCases = 10000;  ///< cases one test file may expand to
 /// What the expanded cases of a file hold in all, each case its own copy: its expectations,
 /// overrides and golden signals and tolerances (a 4 KB file of 10 000 cases of 170
-/// expectations took half a gigabyte before this bound).
-constexpr std::size_t kMaxCaseEntries = 200000;
+/// expectations took half a gigabyte without a bound; at 200 000 entries a 1.3 KB file
+/// still took 62 MB, 220 MB under the sanitizers).
+constexpr std::size_t kMaxCaseEntries = 50000;
 constexpr const char* kKindList = "max, min, abs, rms_error, max_error, settle, no_fault, tripped, not_tripped, swap";
 
 std::optional<double> number(const YNode& n, const std::string& what, Diagnostics& d) {
