@@ -24,17 +24,16 @@ struct Hold {
 
 Hold hold(const std::vector<std::string>& extra) {
   std::vector<std::string> sets = {"plan.shape=step", "plan.amplitude=20deg", "plan.offset=0",
-                                   "log.signals=[ft.force, preg.switches, wrist.air, wrist.in_contact]"};
+                                   "log.signals=[plan.theta, wrist.theta, ft.force, preg.switches, wrist.air, wrist.in_contact, sup.tripped]"};
   sets.insert(sets.end(), extra.begin(), extra.end());
   const auto r = wt::wrist("wrist_hammerstein.yaml", sets, 20.0);
   const auto& f = r.column("ft.force");
   const auto& contact = r.column("wrist.in_contact");
   Hold h;
-  std::size_t i0 = 0, n = 0;
+  std::size_t n = 0;
   double se = 0;
   for (std::size_t i = 0; i < r.t.size(); ++i) {
     if (r.t[i] < 5.0) continue;
-    if (n == 0) i0 = i;
     const double e = f[i] - 3.0;
     se += e * e;
     h.max_n = std::max(h.max_n, std::abs(e));
@@ -42,13 +41,9 @@ Hold hold(const std::vector<std::string>& extra) {
     ++n;
   }
   h.rms_n = std::sqrt(se / static_cast<double>(n));
-  const double span = r.t.back() - r.t[i0];
-  for (int k = 0; k < 8; ++k) {
-    const auto& s = r.column("preg.switches[" + std::to_string(k) + "]");
-    h.switches_per_s = std::max(h.switches_per_s, (s.back() - s[i0]) / span);
-  }
-  const auto& air = r.column("wrist.air");
-  h.air_nl_per_min = (air.back() - air[i0]) / 1.185 * 1e3 / span * 60.0;
+  const wt::Free valves = wt::free_space(r, "preg", 5.0);  // its switching and air from 5 s
+  h.switches_per_s = valves.switches_per_s;
+  h.air_nl_per_min = valves.air_nl_per_min;
   return h;
 }
 
